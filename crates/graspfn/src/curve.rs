@@ -238,6 +238,17 @@ impl RationalBezier {
         a.sub(&b).add(&c)
     }
 
+    /// The same curve moved by `v` (exact in exact arithmetic: `(X + vₓW, Y + v_yW, W)`).
+    pub fn translated(&self, v: Vec2) -> RationalBezier {
+        RationalBezier {
+            ctrl: self
+                .ctrl
+                .iter()
+                .map(|c| [c[0] + v.x * c[2], c[1] + v.y * c[2], c[2]])
+                .collect(),
+        }
+    }
+
     /// The size of the control points, for error bounds.
     pub fn scale(&self) -> f64 {
         self.ctrl

@@ -21,7 +21,7 @@
 use crate::curve::Rect;
 use crate::geom::{angle_of, dir_deriv, lift_into, orient, Point, Vec2, TURN};
 use crate::hull::{unwrap_next, Edge, Hull};
-use crate::pair::{pair_runs, push_run, quick_sign, Relation, Run, Span, Support};
+use crate::pair::{drop_slivers, pair_runs, push_run, quick_sign, Relation, Run, Span, Support};
 use crate::piece::{Bend, ConvexArc, Piece};
 use crate::tolerance::Tolerance;
 use std::f64::consts::FRAC_PI_2;
@@ -296,14 +296,14 @@ fn merge(a: &Chain, b: &Chain, tol: &Tolerance) -> Chain {
             r.sign = 1;
         }
     }
-    // Merge equal neighbours, around the circle.
+    // Merge equal neighbours, around the circle, without slivers: where the chains cross
+    // at a bitangent, rounding may flip the sign back and forth within a few ulps, and
+    // a sliver would emit a segment there and back.
     let mut m: Vec<Run> = Vec::with_capacity(runs.len());
     for r in runs {
         push_run(&mut m, r.start, r.sign);
     }
-    if m.len() > 1 && m[0].sign == m[m.len() - 1].sign {
-        m.remove(0);
-    }
+    let m = drop_slivers(&m, TURN, tol.sliver);
     if m.len() <= 1 {
         return if m.first().is_none_or(|r| r.sign > 0) {
             a.clone()
@@ -536,15 +536,17 @@ fn convex_runs(
 }
 
 /// Does a locally convex chain from `s` (tangent `ts`) to `e` (tangent `te`) that turns
-/// by `turning` close with its chord into a convex curve?
+/// by `turning` close with its chord into a convex curve? The two turns onto and off the
+/// chord are measured counterclockwise in `[0, 2π)` (a nearly straight chain turns by
+/// nearly π at both ends, where a turn in `(−π, π]` would flip sign with rounding); the
+/// closed curve is convex when the turns add up to one turn.
 fn in_convex_position(s: Point, ts: Vec2, e: Point, te: Vec2, turning: f64) -> bool {
     let c = s - e;
     if c.hypot2() == 0.0 {
         return false;
     }
-    let te_c = turn(te, c);
-    let c_ts = turn(c, ts);
-    te_c >= -SMOOTH && c_ts >= -SMOOTH && (turning + te_c + c_ts - TURN).abs() < 1e-6
+    let ccw = |a: Vec2, b: Vec2| turn(a, b).rem_euclid(TURN);
+    (turning + ccw(te, c) + ccw(c, ts) - TURN).abs() < 1e-6
 }
 
 fn merge_all(leaves: &[Chain], tol: &Tolerance) -> Chain {

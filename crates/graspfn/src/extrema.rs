@@ -29,7 +29,7 @@ use crate::curve::Rect;
 use crate::feature::Feature;
 use crate::geom::{dir, dir_deriv, jaw_of_normal, wrap, Point, Vec2, HALF_TURN, TURN};
 use crate::hull::{Edge, Hull};
-use crate::pair::{pair_runs, push_run, quick_sign, Relation, Span, Support};
+use crate::pair::{drop_slivers, pair_runs, push_run, quick_sign, Relation, Span, Support};
 use crate::tolerance::Tolerance;
 
 /// A local maximum or minimum.
@@ -190,17 +190,16 @@ pub fn radius_at(hull: &Hull, center: Point, theta: f64) -> f64 {
 fn extrema_of(
     hull: &Hull,
     which: Which,
-    mut runs: Vec<Run>,
+    runs: Vec<Run>,
     tol: &Tolerance,
 ) -> Result<Extrema, AnalysisError> {
     let period = match which {
         Which::Diameter => HALF_TURN,
         Which::Radius(_) => TURN,
     };
-    // Runs are in normal angles so far; the circle closes on itself.
-    if runs.len() > 1 && runs[0].sign == runs[runs.len() - 1].sign {
-        runs.remove(0);
-    }
+    // Runs are in normal angles so far; the circle closes on itself. Neighbouring
+    // pieces may disagree about a shared root by rounding: slivers go.
+    let mut runs = drop_slivers(&runs, period, tol.sliver);
     for r in &mut runs {
         r.start = jaw_of_normal(r.start);
     }

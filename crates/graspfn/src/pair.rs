@@ -48,6 +48,36 @@ pub fn push_run(out: &mut Vec<Run>, start: f64, sign: i8) {
     }
 }
 
+/// The circular run list `runs` over one `period`, without the runs narrower than `eps`
+/// (see [`Tolerance::sliver`]): each such run is absorbed by the run before it, and
+/// neighbours of one sign are merged, around the circle too. Linear in the number of
+/// runs. If every run is a sliver, the widest is kept.
+pub fn drop_slivers(runs: &[Run], period: f64, eps: f64) -> Vec<Run> {
+    let k = runs.len();
+    let width = |i: usize| {
+        if i + 1 < k {
+            runs[i + 1].start - runs[i].start
+        } else {
+            runs[0].start + period - runs[i].start
+        }
+    };
+    let mut out: Vec<Run> = Vec::with_capacity(k);
+    for (i, r) in runs.iter().enumerate() {
+        if width(i) > eps {
+            push_run(&mut out, r.start, r.sign);
+        }
+    }
+    if out.is_empty() {
+        if let Some(i) = (0..k).max_by(|&i, &j| width(i).total_cmp(&width(j))) {
+            out.push(runs[i]);
+        }
+    }
+    if out.len() > 1 && out[0].sign == out[out.len() - 1].sign {
+        out.remove(0);
+    }
+    out
+}
+
 /// A supporting feature over an interval: a point, or an arc over a parameter range.
 #[derive(Clone, Copy, Debug)]
 pub enum Support<'a> {

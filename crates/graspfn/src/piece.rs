@@ -284,15 +284,60 @@ pub fn positive_weights(b: &RationalBezier) -> Result<Vec<(RationalBezier, f64, 
     Ok(out)
 }
 
+/// The curve moved so that its start is the origin, with the sizes that bound the
+/// rounding of its hodograph and curvature polynomials: derivatives are differences of
+/// control points, so their rounding is relative to where the curve is (`g`, the size of
+/// its coordinates before the move) while their size is the curve's own (`s`). A tiny
+/// arc far from the origin (one of 10⁵ arcs of a curve) has derivatives of its own
+/// size, far below that of its coordinates.
+fn local_frame(b: &RationalBezier) -> (RationalBezier, Sizes) {
+    let xy = |c: &RationalBezier| {
+        c.ctrl
+            .iter()
+            .map(|h| h[0].abs().max(h[1].abs()))
+            .fold(0.0, f64::max)
+    };
+    let g = xy(b);
+    let p0 = b.point(0.0);
+    let local = b.translated(-p0.to_vec2());
+    let sizes = Sizes {
+        s: xy(&local),
+        g,
+        w: local.ctrl.iter().map(|h| h[2].abs()).fold(0.0, f64::max),
+        n: b.degree() as f64 + 1.0,
+    };
+    (local, sizes)
+}
+
+/// Sizes of a curve in its local frame (see [`local_frame`]).
+struct Sizes {
+    s: f64,
+    g: f64,
+    w: f64,
+    n: f64,
+}
+
+impl Sizes {
+    /// Error bound of the hodograph's coefficients: `w²·n·(g + s)` ulps, generously.
+    fn hodograph(&self) -> f64 {
+        64.0 * f64::EPSILON * self.w * self.w * self.n * (self.g + self.s)
+    }
+
+    /// Error bound of the curvature polynomial's: `w³·n³·(g + s)·s` ulps, generously.
+    fn curvature(&self) -> f64 {
+        64.0 * f64::EPSILON * self.w.powi(3) * self.n.powi(3) * (self.g + self.s) * self.s
+    }
+}
+
 /// The parameters in `(0, 1)` where a Bézier piece must be cut: horizontal and vertical
 /// tangents, and changes of the curvature's sign.
 fn cut_parameters(b: &RationalBezier) -> Vec<f64> {
+    let (b, sz) = local_frame(b);
     let [nx, ny] = b.hodograph();
     let k = b.curvature_polynomial();
-    let s = b.scale();
+    let (eh, ek) = (sz.hodograph(), sz.curvature());
     let mut cuts = Vec::new();
-    for (p, deg) in [(&nx, 2), (&ny, 2), (&k, 3)] {
-        let eps = error_bound(s.powi(deg), p.degree());
+    for (p, eps) in [(&nx, eh), (&ny, eh), (&k, ek)] {
         if let Roots::Some(r) = p.roots(eps) {
             cuts.extend(r);
         }
@@ -305,9 +350,9 @@ fn cut_parameters(b: &RationalBezier) -> Vec<f64> {
 
 /// The sign of the curvature over a piece: +1, −1, or 0 for a straight piece.
 fn bend_sign(b: &RationalBezier) -> i8 {
+    let (b, sz) = local_frame(b);
     let k = b.curvature_polynomial();
-    let s = b.scale();
-    let eps = error_bound(s * s * s, k.degree());
+    let eps = sz.curvature();
     if k.c.iter().all(|x| x.abs() <= eps) {
         return 0;
     }

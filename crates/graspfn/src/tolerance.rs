@@ -10,6 +10,7 @@
 //! | `area` | signed area under which a boundary encloses nothing | `1e-12 · size²` |
 //! | `angle` | normal angles closer than this are one angle (parallel edges, events that coincide) | `1e-12` rad |
 //! | `value` | diameters or radii closer than this are equal (symmetry, ramps) | `1e-9 · size` |
+//! | `sliver` | sign runs narrower than this are rounding noise and are dropped | `1e-9` rad |
 //!
 //! `size` is the diagonal of the part's bounding box, so that scaling a part scales every
 //! length tolerance with it and leaves every angle unchanged.
@@ -27,6 +28,16 @@ pub struct Tolerance {
     pub angle: f64,
     /// Lengths (diameters, radii) closer than this are equal.
     pub value: f64,
+    /// Sign runs (of `d'`, `r'`, or of the difference of two support functions)
+    /// narrower than this, in radians, are rounding noise. Two neighbouring pieces of a
+    /// long curved boundary each decide the sign near a shared root with their own
+    /// rounding, and may disagree over a few `1e-12` rad (seen on a flower of 10⁵ cubic
+    /// arcs), which would put a maximum, a minimum and a maximum at one angle. A genuine
+    /// run this narrow is a step of the squeeze function no plan can use, between
+    /// extrema whose values agree to far below `value`; for a hull, a feature winning
+    /// over a run of width `w` stands out of the bitangent that replaces it by at most
+    /// `size · w / 4`, under `join`.
+    pub sliver: f64,
 }
 
 /// Relative join tolerance.
@@ -37,6 +48,8 @@ pub const AREA_REL: f64 = 1e-12;
 pub const ANGLE: f64 = 1e-12;
 /// Relative value tolerance.
 pub const VALUE_REL: f64 = 1e-9;
+/// Sliver width of sign runs, radians.
+pub const SLIVER: f64 = 1e-9;
 
 impl Tolerance {
     /// The tolerances for a part of the given size.
@@ -52,6 +65,7 @@ impl Tolerance {
             area: AREA_REL * size * size,
             angle: ANGLE,
             value: VALUE_REL * size,
+            sliver: SLIVER,
         }
     }
 }

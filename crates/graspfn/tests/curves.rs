@@ -241,6 +241,46 @@ fn polygons_approaching_a_circle_converge_to_the_disc() {
     assert!(last_range < 3e-6);
 }
 
+/// A long smooth non-convex boundary: the five-petal flower as 10⁴ and 10⁵ cubics. Its
+/// hull is five petals joined by five bitangents, every sampled boundary point lies
+/// inside it, and by the pentagon's symmetry the diameter has exactly five maxima and
+/// five minima, 18° apart, the radius five of each, 36° apart. (At 10⁵ arcs, pieces
+/// turning by 6·10⁻⁵ rad once let rounding flip signs within 10⁻¹¹ rad of a crossing:
+/// a wrong hull, and a maximum, minimum and maximum at one angle.)
+#[test]
+fn a_flower_of_a_hundred_thousand_cubics_keeps_its_symmetry() {
+    for n in [10_000, 100_000] {
+        let part = common::curves::flower(n);
+        let a = analyze(&part).expect("analysis");
+        // Every arc end is inside the hull: its support is never exceeded.
+        let pts: Vec<Point> = part.outline.arcs.iter().map(|arc| arc.start()).collect();
+        for k in 0..3600 {
+            let phi = k as f64 / 3600.0 * TAU;
+            let u = Vec2::new(phi.cos(), phi.sin());
+            let brute = pts
+                .iter()
+                .map(|p| p.to_vec2().dot(u))
+                .fold(f64::MIN, f64::max);
+            assert!(brute <= a.hull.support_value(phi) + 1e-12, "n {n}: φ {phi}");
+        }
+        let segments = (0..a.hull.len())
+            .filter(|&i| matches!(a.hull.edges[i], graspfn::hull::Edge::Segment))
+            .count();
+        assert_eq!(segments, 5, "n {n}: five bitangents");
+        for (ex, count, step) in [(&a.diameter, 10, PI / 10.0), (&a.radius, 10, TAU / 10.0)] {
+            assert_eq!(ex.extrema.len(), count, "n {n}: {:?}", ex.extrema);
+            for (i, e) in ex.extrema.iter().enumerate() {
+                let off = angle_dist(e.angle - ex.extrema[0].angle, i as f64 * step, ex.period);
+                assert!(off < 1e-9, "n {n}: extremum {i} at {}", e.angle);
+                let twin = &ex.extrema[i % 2];
+                assert_eq!(e.kind, twin.kind);
+                assert!((e.value - twin.value).abs() < 1e-9);
+            }
+        }
+        assert!((a.squeeze.symmetry - PI / 5.0).abs() < 1e-9);
+    }
+}
+
 /// The oracle's extrema of d and r.
 struct OracleExtrema {
     d: Vec<(f64, bool)>,

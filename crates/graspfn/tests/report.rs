@@ -2,6 +2,9 @@
 //! the marks it must (one per extremum, one trace cell per start and action, the
 //! planner's intervals, ramps, the "no plan" panel), with the numbers of the analysis.
 
+mod common;
+
+use common::curves::flower;
 use graspfn::geom::{deg, wrap, Point};
 use graspfn::part::{LoopInput, Part};
 use graspfn::report::{build_report, write_report, Report, ReportOptions, FILES};
@@ -468,35 +471,6 @@ fn temp_dir(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("graspfn-report-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     d
-}
-
-/// A five-petal flower, `r = 1 + 0.3 cos 5t`, as `n` Hermite cubic Bézier arcs:
-/// smooth, not convex.
-fn flower(n: usize) -> Part {
-    use graspfn::arc::{Arc, RationalBezier};
-    use graspfn::geom::Vec2;
-    let c = |t: f64| {
-        let r = 1.0 + 0.3 * (5.0 * t).cos();
-        let dr = -1.5 * (5.0 * t).sin();
-        (
-            Point::new(r * t.cos(), r * t.sin()),
-            Vec2::new(dr * t.cos() - r * t.sin(), dr * t.sin() + r * t.cos()),
-        )
-    };
-    let h = TAU / n as f64;
-    let arcs = (0..n)
-        .map(|i| {
-            let (p0, d0) = c(i as f64 * h);
-            let (p3, d3) = c((i + 1) as f64 * h);
-            Arc::Bezier(RationalBezier::from_points(&[
-                p0,
-                p0 + d0 * (h / 3.0),
-                p3 - d3 * (h / 3.0),
-                p3,
-            ]))
-        })
-        .collect();
-    Part::new("flower", None, LoopInput::Arcs(arcs), vec![], None).expect("valid curve")
 }
 
 #[test]

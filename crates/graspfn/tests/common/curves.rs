@@ -385,3 +385,32 @@ impl BruteCurves {
         out
     }
 }
+
+/// A five-petal flower, `r = 1 + 0.3 cos 5t`, as `n` Hermite cubic Bézier arcs:
+/// smooth, not convex, with the symmetry of the regular pentagon.
+pub fn flower(n: usize) -> graspfn::Part {
+    use graspfn::arc::{Arc, RationalBezier};
+    use graspfn::part::LoopInput;
+    let c = |t: f64| {
+        let r = 1.0 + 0.3 * (5.0 * t).cos();
+        let dr = -1.5 * (5.0 * t).sin();
+        (
+            Point::new(r * t.cos(), r * t.sin()),
+            Vec2::new(dr * t.cos() - r * t.sin(), dr * t.sin() + r * t.cos()),
+        )
+    };
+    let h = TAU / n as f64;
+    let arcs = (0..n)
+        .map(|i| {
+            let (p0, d0) = c(i as f64 * h);
+            let (p3, d3) = c((i + 1) as f64 * h);
+            Arc::Bezier(RationalBezier::from_points(&[
+                p0,
+                p0 + d0 * (h / 3.0),
+                p3 - d3 * (h / 3.0),
+                p3,
+            ]))
+        })
+        .collect();
+    graspfn::Part::new("flower", None, LoopInput::Arcs(arcs), vec![], None).expect("valid curve")
+}
