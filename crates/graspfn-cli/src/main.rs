@@ -20,15 +20,17 @@ struct Cli {
 enum Command {
     /// Extrema of the diameter and radius functions, and the transfer functions.
     Analyze {
-        /// The part file (`.json`), or `-` for JSON on standard input.
+        /// The part file (`.json`, `.svg`, `.dxf`), or `-` for JSON on standard input.
         part: String,
         /// Print the report JSON instead of a table.
         #[arg(long)]
         json: bool,
+        #[command(flatten)]
+        read: ReadArgs,
     },
     /// The shortest plan that orients the part from any orientation.
     Plan {
-        /// The part file (`.json`), or `-` for JSON on standard input.
+        /// The part file (`.json`, `.svg`, `.dxf`), or `-` for JSON on standard input.
         part: String,
         /// Plan push-grasps (orienting up to the push-grasp symmetry, usually 360°)
         /// instead of squeezes (at best up to 180°).
@@ -37,7 +39,35 @@ enum Command {
         /// Print the plan JSON instead of a table.
         #[arg(long)]
         json: bool,
+        #[command(flatten)]
+        read: ReadArgs,
     },
+}
+
+/// How to read a drawing.
+#[derive(clap::Args)]
+struct ReadArgs {
+    /// SVG: the id of the element (or group) whose outline is the part; by default the
+    /// closed outline of largest area.
+    #[arg(long, value_name = "ID")]
+    element: Option<String>,
+    /// DXF: the layer whose entities make the part; by default every layer.
+    #[arg(long, value_name = "NAME")]
+    layer: Option<String>,
+    /// The unit of length (mm, cm, m, in, ft, pt, px, …): coordinates are converted to it
+    /// where the file says how long its unit is, and taken to be in it where not.
+    #[arg(long, value_name = "U")]
+    units: Option<String>,
+}
+
+impl ReadArgs {
+    fn options(self) -> read::ReadOptions {
+        read::ReadOptions {
+            element: self.element,
+            layer: self.layer,
+            units: self.units,
+        }
+    }
 }
 
 fn main() -> ExitCode {
@@ -65,14 +95,17 @@ fn main() -> ExitCode {
     }
 }
 
-fn load(path: &str) -> Result<Analysis, ExitCode> {
-    let part = read::read_file(path).map_err(|e| {
+fn load(path: &str, opts: &read::ReadOptions) -> Result<Analysis, ExitCode> {
+    let loaded = read::read_file_with(path, opts).map_err(|e| {
         eprintln!("error: {e}");
         ExitCode::from(2)
     })?;
-    analyze(&part).map_err(|e| {
+    for w in &loaded.warnings {
+        eprintln!("warning: {path}: {w}");
+    }
+    analyze(&loaded.part).map_err(|e| {
         match e {
-            graspfn::Error::Part(p) => eprintln!("error: {path}: {p}"),
+            graspfn::Error::Part(p) => eprintln!("error: {path}: {}", loaded.rename(p)),
             graspfn::Error::Analysis(a) => eprintln!("error: {path}: {a}"),
         }
         ExitCode::from(2)
@@ -94,8 +127,8 @@ fn print_json<T: serde::Serialize>(v: &T) -> ExitCode {
 
 fn run(cli: Cli) -> ExitCode {
     match cli.command {
-        Command::Analyze { part, json } => {
-            let a = match load(&part) {
+        Command::Analyze { part, json, read } => {
+            let a = match load(&part, &read.options()) {
                 Ok(a) => a,
                 Err(c) => return c,
             };
@@ -110,8 +143,9 @@ fn run(cli: Cli) -> ExitCode {
             part,
             push_grasp,
             json,
+            read,
         } => {
-            let a = match load(&part) {
+            let a = match load(&part, &read.options()) {
                 Ok(a) => a,
                 Err(c) => return c,
             };

@@ -9,10 +9,16 @@ use crate::arc::{Arc, CircularArc, RationalBezier, MAX_DEGREE};
 use crate::error::PartError;
 use crate::geom::Point;
 use crate::part::{LoopInput, Part};
+use crate::read::PartInput;
 use serde_json::{Map, Value};
 
 /// Parses a part file's text; `default_name` names a part whose file gives no name.
 pub fn parse_part_bytes(bytes: &[u8], default_name: &str) -> Result<Part, PartError> {
+    input_from_bytes(bytes, default_name)?.build()
+}
+
+/// Parses a part file's text into a part not yet validated.
+pub fn input_from_bytes(bytes: &[u8], default_name: &str) -> Result<PartInput, PartError> {
     if bytes.iter().all(|b| b.is_ascii_whitespace()) {
         return Err(PartError::new("", "the file is empty"));
     }
@@ -27,7 +33,7 @@ pub fn parse_part_bytes(bytes: &[u8], default_name: &str) -> Result<Part, PartEr
             format!("{what}: {}", strip_position(&e.to_string())),
         )
     })?;
-    part_from_value(&value, default_name)
+    input_from_value(&value, default_name)
 }
 
 /// Parses a part from a string (see [`parse_part_bytes`]).
@@ -44,6 +50,11 @@ fn strip_position(s: &str) -> String {
 
 /// A part from an already parsed JSON value.
 pub fn part_from_value(value: &Value, default_name: &str) -> Result<Part, PartError> {
+    input_from_value(value, default_name)?.build()
+}
+
+/// A part not yet validated from an already parsed JSON value.
+pub fn input_from_value(value: &Value, default_name: &str) -> Result<PartInput, PartError> {
     let obj = value.as_object().ok_or_else(|| {
         PartError::new(
             "",
@@ -105,7 +116,13 @@ pub fn part_from_value(value: &Value, default_name: &str) -> Result<Part, PartEr
         None | Some(Value::Null) => None,
         Some(v) => Some(point(v, || "center_of_mass".to_string())?),
     };
-    Part::new(name, units, outline, holes, center_of_mass)
+    Ok(PartInput {
+        name,
+        units,
+        outline,
+        holes,
+        center_of_mass,
+    })
 }
 
 fn hole(v: &Value, place: &str) -> Result<LoopInput, PartError> {

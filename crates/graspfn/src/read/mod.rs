@@ -1,69 +1,409 @@
-//! Readers of part files. JSON (the spec's format) for now; every reader returns a
-//! validated [`Part`] or an error that names the file and the place.
+//! Readers of part files: JSON (the spec's format), SVG and DXF drawings. Every reader
+//! returns a validated [`Part`] or an error that names the file and the place: an arc
+//! index for JSON, an SVG element (`path#outline command 3 (C)`), a DXF entity by its
+//! handle (`ARC 2F`).
+//!
+//! The drawing readers never flatten a curve: line segments, quadratic and cubic Bézier
+//! curves stay what they are, circular arcs stay circular (so ramps are found exactly),
+//! elliptical arcs become exact rational quadratic Bézier arcs, and NURBS are split into
+//! rational Bézier pieces by knot insertion.
 
+pub mod drawing;
+pub mod dxf;
 pub mod json;
+pub mod nurbs;
+pub mod svg;
+pub mod units;
 
+use crate::arc::Arc;
 use crate::error::{PartError, ReadError};
-use crate::part::Part;
+use crate::geom::Point;
+use crate::part::{LoopInput, Part};
 use std::io::Read;
 use std::path::Path;
 
 /// The largest part file graspfn reads, in bytes.
 pub const FILE_LIMIT: u64 = 256 * 1024 * 1024;
 
-/// Reads a part file, or standard input for `-` (JSON). The format is chosen by the
-/// file's extension (`.json`, or anything else read as JSON).
+/// The format of a part file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// The JSON part format of the conventions.
+    Json,
+    /// An SVG drawing.
+    Svg,
+    /// A DXF drawing (ASCII or binary).
+    Dxf,
+}
+
+impl Format {
+    /// The format for a file name: by its extension, `.svg` and `.dxf` (any case) for
+    /// drawings, JSON for anything else (and for `-`, standard input).
+    pub fn of_path(path: &str) -> Format {
+        if path == "-" {
+            return Format::Json;
+        }
+        let ext = Path::new(path)
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase);
+        match ext.as_deref() {
+            Some("svg") => Format::Svg,
+            Some("dxf") => Format::Dxf,
+            _ => Format::Json,
+        }
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            Format::Json => "JSON part files",
+            Format::Svg => "SVG drawings",
+            Format::Dxf => "DXF drawings",
+        }
+    }
+}
+
+/// Choices that a file cannot make for itself (the command line's `--element`,
+/// `--layer` and `--units`).
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct ReadOptions {
+    /// SVG: the `id` of the element whose outline is the part (else the closed outline
+    /// of largest area).
+    pub element: Option<String>,
+    /// DXF: the layer whose entities make the part (else every layer).
+    pub layer: Option<String>,
+    /// The unit of length of the part: where the file says how long its unit is (an SVG's
+    /// `width`/`height` with the `viewBox`, a DXF's `$INSUNITS`, a JSON file's `units`
+    /// naming a known unit), coordinates are converted to this unit; where it does not,
+    /// the coordinates are taken to be in it.
+    pub units: Option<String>,
+}
+
+/// A part as read, with what the reader has to tell about it.
+#[derive(Clone, Debug)]
+pub struct Loaded {
+    /// The validated part.
+    pub part: Part,
+    /// Things the user should know (outlines not read, elements ignored, …), for people.
+    pub warnings: Vec<String>,
+    /// How the file names the part's arcs (for errors found later, in the analysis).
+    pub places: Places,
+}
+
+impl Loaded {
+    /// An error about the part in the file's own terms: `boundary arc 3` becomes
+    /// `path#outline command 3 (C)` for an SVG drawing, `LINE 2A` for a DXF drawing.
+    pub fn rename(&self, e: PartError) -> PartError {
+        self.places.rename(e)
+    }
+}
+
+/// The names that a drawing gives to the arcs of a part's loops (the outline first, then
+/// the holes), to turn the part's own places (`boundary arc 3`, `holes[0]`) into the
+/// file's. Empty for JSON, whose places are the part's.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Places {
+    loops: Vec<LoopPlaces>,
+}
+
+/// The names of one loop: the whole, and each arc.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct LoopPlaces {
+    /// The loop as a whole (`path#outline`, `LWPOLYLINE 2A`, `chain of LINE 1F, ARC 20`).
+    pub whole: String,
+    /// Each arc, in the order given to [`Part::new`].
+    pub arcs: Vec<String>,
+}
+
+impl Places {
+    /// Places for the given loops (outline first).
+    pub fn new(loops: Vec<LoopPlaces>) -> Self {
+        Places { loops }
+    }
+
+    /// The error with the part's places replaced by the file's.
+    pub fn rename(&self, e: PartError) -> PartError {
+        if self.loops.is_empty() {
+            return e;
+        }
+        let (place, own) = self.rename_place(&e.place);
+        let message = self.rename_text(&e.message, own);
+        PartError { place, message }
+    }
+
+    fn whole(&self, l: usize) -> Option<&str> {
+        self.loops.get(l).map(|x| x.whole.as_str())
+    }
+
+    fn arc(&self, l: usize, i: usize) -> Option<&str> {
+        self.loops
+            .get(l)
+            .and_then(|x| x.arcs.get(i))
+            .map(String::as_str)
+    }
+
+    /// A part's place (`boundary`, `boundary arc 3`, `holes[1] arc 0`, …) in the file's
+    /// terms, and the loop it is in.
+    fn rename_place(&self, place: &str) -> (String, Option<usize>) {
+        let (l, rest) = if let Some(r) = place.strip_prefix("boundary") {
+            (0, r)
+        } else if let Some((k, r)) = strip_hole(place) {
+            (k + 1, r)
+        } else {
+            return (self.rename_text(place, None), None);
+        };
+        if rest.is_empty() {
+            if let Some(w) = self.whole(l) {
+                return (w.to_string(), Some(l));
+            }
+        }
+        if let Some((i, r)) = strip_arc(rest.strip_prefix(' ').unwrap_or("")) {
+            if let Some(a) = self.arc(l, i) {
+                return (format!("{a}{r}"), Some(l));
+            }
+        }
+        (place.to_string(), Some(l))
+    }
+
+    /// Replaces `boundary arc N`, `holes[k] arc N`, `holes[k]` and a bare `arc N` (of
+    /// the loop `own`) in a message.
+    fn rename_text(&self, s: &str, own: Option<usize>) -> String {
+        let mut out = String::with_capacity(s.len());
+        let mut i = 0;
+        while i < s.len() {
+            let rest = &s[i..];
+            let at_word = i == 0
+                || !s[..i]
+                    .chars()
+                    .next_back()
+                    .is_some_and(|c| c.is_alphanumeric() || c == '_');
+            if at_word {
+                if let Some(r) = rest.strip_prefix("boundary arc ") {
+                    if let Some((n, r2)) = digits(r) {
+                        if let Some(a) = self.arc(0, n) {
+                            out.push_str(a);
+                            i = s.len() - r2.len();
+                            continue;
+                        }
+                    }
+                }
+                if let Some((k, r)) = strip_hole(rest) {
+                    if let Some((n, r2)) = r.strip_prefix(" arc ").and_then(digits) {
+                        if let Some(a) = self.arc(k + 1, n) {
+                            out.push_str(a);
+                            i = s.len() - r2.len();
+                            continue;
+                        }
+                    }
+                    if let Some(w) = self.whole(k + 1) {
+                        out.push_str(w);
+                        i = s.len() - r.len();
+                        continue;
+                    }
+                }
+                if let (Some(l), Some(r)) = (own, rest.strip_prefix("arc ")) {
+                    if let Some((n, r2)) = digits(r) {
+                        if let Some(a) = self.arc(l, n) {
+                            out.push_str(a);
+                            i = s.len() - r2.len();
+                            continue;
+                        }
+                    }
+                }
+            }
+            let c = rest.chars().next().unwrap_or(' ');
+            out.push(c);
+            i += c.len_utf8();
+        }
+        out
+    }
+}
+
+fn digits(s: &str) -> Option<(usize, &str)> {
+    let end = s.find(|c: char| !c.is_ascii_digit()).unwrap_or(s.len());
+    if end == 0 {
+        return None;
+    }
+    Some((s[..end].parse().ok()?, &s[end..]))
+}
+
+fn strip_hole(s: &str) -> Option<(usize, &str)> {
+    let (k, r) = digits(s.strip_prefix("holes[")?)?;
+    Some((k, r.strip_prefix(']')?))
+}
+
+fn strip_arc(s: &str) -> Option<(usize, &str)> {
+    digits(s.strip_prefix("arc ")?)
+}
+
+/// A part before validation: what a reader found in the file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PartInput {
+    /// The part's name.
+    pub name: String,
+    /// The unit of length, if the file names one.
+    pub units: Option<String>,
+    /// The outline.
+    pub outline: LoopInput,
+    /// The holes.
+    pub holes: Vec<LoopInput>,
+    /// The center of mass, if the file gives it.
+    pub center_of_mass: Option<Point>,
+}
+
+impl PartInput {
+    /// Validates the part.
+    pub fn build(self) -> Result<Part, PartError> {
+        Part::new(
+            self.name,
+            self.units,
+            self.outline,
+            self.holes,
+            self.center_of_mass,
+        )
+    }
+
+    /// Every length multiplied by `s > 0` (weights and angles unchanged).
+    pub fn scaled(mut self, s: f64) -> Self {
+        if s == 1.0 {
+            return self;
+        }
+        let scale_loop = |l: &mut LoopInput| match l {
+            LoopInput::Polygon(p) => p.iter_mut().for_each(|q| *q = scale_point(*q, s)),
+            LoopInput::Arcs(a) => a.iter_mut().for_each(|x| *x = scale_arc(x, s)),
+        };
+        scale_loop(&mut self.outline);
+        self.holes.iter_mut().for_each(scale_loop);
+        self.center_of_mass = self.center_of_mass.map(|c| scale_point(c, s));
+        self
+    }
+}
+
+fn scale_point(p: Point, s: f64) -> Point {
+    Point::new(p.x * s, p.y * s)
+}
+
+fn scale_arc(a: &Arc, s: f64) -> Arc {
+    match a {
+        Arc::Segment { from, to } => Arc::Segment {
+            from: scale_point(*from, s),
+            to: scale_point(*to, s),
+        },
+        Arc::Bezier(b) => {
+            let mut b = b.clone();
+            for c in &mut b.ctrl {
+                c[0] *= s;
+                c[1] *= s;
+            }
+            Arc::Bezier(b)
+        }
+        Arc::Circular(c) => {
+            let mut c = *c;
+            c.center = scale_point(c.center, s);
+            c.radius *= s;
+            Arc::Circular(c)
+        }
+    }
+}
+
+/// Reads a part file, or standard input for `-` (JSON), with default options; warnings
+/// are dropped. The format is chosen by the file's extension ([`Format::of_path`]).
 pub fn read_file(path: &str) -> Result<Part, ReadError> {
+    read_file_with(path, &ReadOptions::default()).map(|l| l.part)
+}
+
+/// Reads a part file, or standard input for `-` (JSON), with the given options.
+pub fn read_file_with(path: &str, opts: &ReadOptions) -> Result<Loaded, ReadError> {
     let wrap = |error: PartError| ReadError {
         file: path.to_string(),
         error,
     };
+    let bytes = read_bytes(path).map_err(wrap)?;
+    let stem = Path::new(path)
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .filter(|_| path != "-")
+        .unwrap_or("part");
+    parse_bytes(&bytes, Format::of_path(path), stem, opts).map_err(wrap)
+}
+
+fn read_bytes(path: &str) -> Result<Vec<u8>, PartError> {
     let bytes = if path == "-" {
         let mut buf = Vec::new();
         std::io::stdin()
             .take(FILE_LIMIT + 1)
             .read_to_end(&mut buf)
-            .map_err(|e| wrap(PartError::new("standard input", e.to_string())))?;
+            .map_err(|e| PartError::new("standard input", e.to_string()))?;
         buf
     } else {
-        let meta = std::fs::metadata(path).map_err(|e| wrap(PartError::new("", io_message(&e))))?;
+        let meta = std::fs::metadata(path).map_err(|e| PartError::new("", io_message(&e)))?;
         if meta.is_dir() {
-            return Err(wrap(PartError::new("", "is a directory, not a part file")));
+            return Err(PartError::new("", "is a directory, not a part file"));
         }
         if meta.len() > FILE_LIMIT {
-            return Err(wrap(PartError::new(
+            return Err(PartError::new(
                 "",
                 format!("{} bytes, more than the limit of {FILE_LIMIT}", meta.len()),
-            )));
+            ));
         }
-        std::fs::read(path).map_err(|e| wrap(PartError::new("", io_message(&e))))?
+        std::fs::read(path).map_err(|e| PartError::new("", io_message(&e)))?
     };
     if bytes.len() as u64 > FILE_LIMIT {
-        return Err(wrap(PartError::new(
+        return Err(PartError::new(
             "",
             format!("more than the limit of {FILE_LIMIT} bytes"),
-        )));
+        ));
     }
-    let ext = Path::new(path)
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase);
-    match ext.as_deref() {
-        Some("svg") | Some("dxf") => Err(wrap(PartError::new(
-            "",
+    Ok(bytes)
+}
+
+/// Reads a part from a file's bytes in the given format; `default_name` names a part
+/// whose file gives no name. Errors name the place, not the file.
+pub fn parse_bytes(
+    bytes: &[u8],
+    format: Format,
+    default_name: &str,
+    opts: &ReadOptions,
+) -> Result<Loaded, PartError> {
+    if opts.element.is_some() && format != Format::Svg {
+        return Err(PartError::new(
+            "--element",
             format!(
-                "{} drawings are not supported yet (use the JSON part format)",
-                ext.unwrap_or_default().to_uppercase()
+                "chooses an element of an SVG drawing; it does not apply to {}",
+                format.name()
             ),
-        ))),
-        _ => {
-            let stem = Path::new(path)
-                .file_stem()
-                .and_then(|s| s.to_str())
-                .filter(|_| path != "-")
-                .unwrap_or("part");
-            json::parse_part_bytes(&bytes, stem).map_err(wrap)
+        ));
+    }
+    if opts.layer.is_some() && format != Format::Dxf {
+        return Err(PartError::new(
+            "--layer",
+            format!(
+                "chooses a layer of a DXF drawing; it does not apply to {}",
+                format.name()
+            ),
+        ));
+    }
+    if let Some(u) = &opts.units {
+        if u.trim().is_empty() {
+            return Err(PartError::new("--units", "names no unit"));
         }
+    }
+    if bytes.iter().all(|b| b.is_ascii_whitespace()) {
+        return Err(PartError::new("", "the file is empty"));
+    }
+    match format {
+        Format::Json => {
+            let input = json::input_from_bytes(bytes, default_name)?;
+            let source = input.units.as_deref().and_then(units::mm_per_unit);
+            let input = units::apply_to_input(input, source, opts)?;
+            Ok(Loaded {
+                part: input.build()?,
+                warnings: vec![],
+                places: Places::default(),
+            })
+        }
+        Format::Svg => svg::parse(bytes, default_name, opts),
+        Format::Dxf => dxf::parse(bytes, default_name, opts),
     }
 }
 
@@ -72,5 +412,64 @@ fn io_message(e: &std::io::Error) -> String {
         std::io::ErrorKind::NotFound => "no such file".into(),
         std::io::ErrorKind::PermissionDenied => "permission denied".into(),
         _ => e.to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn places() -> Places {
+        Places::new(vec![
+            LoopPlaces {
+                whole: "path#out".into(),
+                arcs: vec![
+                    "path#out command 1 (L)".into(),
+                    "path#out command 2 (C)".into(),
+                ],
+            },
+            LoopPlaces {
+                whole: "circle#hole".into(),
+                arcs: vec!["circle#hole".into()],
+            },
+        ])
+    }
+
+    #[test]
+    fn places_are_renamed_in_the_files_terms() {
+        let p = places();
+        let e = p.rename(PartError::new(
+            "boundary arc 1",
+            "does not meet arc 0: the gap is 1e-3",
+        ));
+        assert_eq!(e.place, "path#out command 2 (C)");
+        assert_eq!(
+            e.message,
+            "does not meet path#out command 1 (L): the gap is 1e-3"
+        );
+        let e = p.rename(PartError::new(
+            "holes[0]",
+            "the hole meets the outline at boundary arc 0",
+        ));
+        assert_eq!(e.place, "circle#hole");
+        assert_eq!(
+            e.message,
+            "the hole meets the outline at path#out command 1 (L)"
+        );
+        let e = p.rename(PartError::new(
+            "boundary",
+            "the boundary encloses zero area",
+        ));
+        assert_eq!(e.place, "path#out");
+        assert_eq!(e.message, "the boundary encloses zero area");
+        // Unknown indices and other places stay as they are.
+        let e = p.rename(PartError::new("boundary arc 7", "x in holes[3] arc 2"));
+        assert_eq!(e.place, "boundary arc 7");
+        assert_eq!(e.message, "x in holes[3] arc 2");
+        let e = p.rename(PartError::new("center_of_mass", "outside"));
+        assert_eq!(e.place, "center_of_mass");
+        // JSON: nothing to rename.
+        let e = Places::default().rename(PartError::new("boundary arc 1", "arc 0"));
+        assert_eq!(e.place, "boundary arc 1");
     }
 }
