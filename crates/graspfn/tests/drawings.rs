@@ -548,4 +548,44 @@ fn write_dxf_samples() {
     ));
     d.add_entity(on("0", line((6.0, 0.0), (0.0, 0.0))));
     d.save_file(data("bad/open_loop.dxf")).unwrap();
+
+    // A LINE with a coordinate that is not a number.
+    let mut d = drawing();
+    d.add_entity(on("0", line((0.0, 0.0), (f64::NAN, 0.0))));
+    d.save_file(data("bad/nan.dxf")).unwrap();
+
+    // A SPLINE of degree 11.
+    let mut d = drawing();
+    let pts: Vec<(f64, f64)> = (0..12).map(|i| (i as f64, (i * i % 7) as f64)).collect();
+    let mut knots = vec![0.0; 12];
+    knots.extend(vec![1.0; 12]);
+    d.add_entity(on("0", spline(11, knots, &pts, false)));
+    d.save_file(data("bad/degree.dxf")).unwrap();
+
+    // An ARC whose start and end angles are equal.
+    let mut d = drawing();
+    d.add_entity(on(
+        "0",
+        EntityType::Arc(DArc::new(DP::new(0.0, 0.0, 0.0), 2.0, 30.0, 30.0)),
+    ));
+    d.save_file(data("bad/zero_arc.dxf")).unwrap();
+
+    // The D shape with its bottom drawn twice: an outline may not branch.
+    let mut d = drawing();
+    d.add_entity(on("0", line((6.0, 6.0), (0.0, 6.0))));
+    d.add_entity(on(
+        "0",
+        EntityType::Arc(DArc::new(DP::new(6.0, 3.0, 0.0), 3.0, -90.0, 90.0)),
+    ));
+    d.add_entity(on("0", line((0.0, 0.0), (0.0, 6.0))));
+    d.add_entity(on("0", line((6.0, 0.0), (0.0, 0.0))));
+    d.add_entity(on("0", line((0.0, 0.0), (6.0, 0.0))));
+    d.save_file(data("bad/branch.dxf")).unwrap();
+
+    // A circle standing up, in the YZ plane.
+    let mut d = drawing();
+    let mut c = Circle::new(DP::new(0.0, 0.0, 0.0), 1.0);
+    c.normal = dxf::Vector::new(1.0, 0.0, 0.0);
+    d.add_entity(on("0", EntityType::Circle(c)));
+    d.save_file(data("bad/off_plane.dxf")).unwrap();
 }

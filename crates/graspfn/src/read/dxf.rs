@@ -71,6 +71,18 @@ fn type_name(e: &EntityType) -> String {
 
 /// Reads a DXF drawing.
 pub fn parse(bytes: &[u8], default_name: &str, opts: &ReadOptions) -> Result<Loaded, PartError> {
+    // The `dxf` crate takes a file that stops between entities for a whole drawing:
+    // every DXF ends with `0 / EOF`, so one that does not was cut short.
+    let end = bytes
+        .iter()
+        .rposition(|b| !b.is_ascii_whitespace() && *b != 0)
+        .map_or(&bytes[..0], |i| &bytes[..=i]);
+    if !bytes.starts_with(b"AutoCAD DXB") && !end.ends_with(b"EOF") {
+        return Err(PartError::new(
+            "",
+            "not a valid DXF drawing: it does not end with 0/EOF (truncated?)",
+        ));
+    }
     let drawing = Drawing::load(&mut std::io::Cursor::new(bytes))
         .map_err(|e| PartError::new("", format!("not a valid DXF drawing: {e}")))?;
     let mut warnings = Vec::new();
@@ -497,11 +509,20 @@ fn spline(name: &str, s: &dxf::entities::Spline) -> Result<Option<Piece>, PartEr
             format!("{n} control points, more than the limit of {ENTITY_LIMIT}"),
         ));
     }
-    if s.degree_of_curve < 1 || s.degree_of_curve as usize > MAX_DEGREE {
+    if s.degree_of_curve < 1 {
         return Err(PartError::new(
             name,
             format!(
-                "degree {} is not between 1 and the limit of {MAX_DEGREE}",
+                "degree {}: a spline has degree 1 or more",
+                s.degree_of_curve
+            ),
+        ));
+    }
+    if s.degree_of_curve as usize > MAX_DEGREE {
+        return Err(PartError::new(
+            name,
+            format!(
+                "degree {} is above the limit of {MAX_DEGREE}",
                 s.degree_of_curve
             ),
         ));

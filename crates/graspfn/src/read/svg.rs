@@ -103,8 +103,17 @@ pub fn parse(bytes: &[u8], default_name: &str, opts: &ReadOptions) -> Result<Loa
         nodes_limit: 4_000_000,
         ..ParsingOptions::default()
     };
-    let doc = Document::parse_with_options(text, options)
-        .map_err(|e| PartError::new("", format!("not valid XML: {e}")))?;
+    let doc = Document::parse_with_options(text, options).map_err(|e| {
+        let what = if matches!(e, roxmltree::Error::UnexpectedEndOfStream) {
+            "the XML ends too early (truncated?)".to_string()
+        } else {
+            let m = e.to_string();
+            let m = m.rsplit_once(" at ").map_or(m.as_str(), |(a, _)| a);
+            format!("not valid XML: {}", one_line(m))
+        };
+        let pos = e.pos();
+        PartError::new(format!("line {}, column {}", pos.row, pos.col), what)
+    })?;
     let root = doc.root_element();
     if root.tag_name().name() != "svg" {
         return Err(PartError::new(
@@ -307,6 +316,19 @@ fn unit_name(u: LengthUnit) -> (&'static str, f64) {
         _ => "px",
     };
     (name, units::mm_per_unit(name).unwrap_or(1.0))
+}
+
+/// Control characters shown as escapes, so that a message stays on one line.
+fn one_line(s: &str) -> String {
+    s.chars()
+        .map(|c| {
+            if c.is_control() {
+                c.escape_default().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
 }
 
 fn short(s: &str) -> String {
