@@ -441,26 +441,28 @@ fn write_dxf_samples() {
         e
     }
     fn lw(pts: &[(f64, f64, f64)], closed: bool) -> EntityType {
-        let mut p = LwPolyline::default();
-        p.vertices = pts
-            .iter()
-            .map(|&(x, y, bulge)| LwPolylineVertex {
-                x,
-                y,
-                bulge,
-                ..Default::default()
-            })
-            .collect();
-        p.flags = if closed { 1 } else { 0 };
-        EntityType::LwPolyline(p)
+        EntityType::LwPolyline(LwPolyline {
+            vertices: pts
+                .iter()
+                .map(|&(x, y, bulge)| LwPolylineVertex {
+                    x,
+                    y,
+                    bulge,
+                    ..Default::default()
+                })
+                .collect(),
+            flags: if closed { 1 } else { 0 },
+            ..Default::default()
+        })
     }
     fn spline(degree: i32, knots: Vec<f64>, pts: &[(f64, f64)], closed: bool) -> EntityType {
-        let mut s = Spline::default();
-        s.degree_of_curve = degree;
-        s.knot_values = knots;
-        s.control_points = pts.iter().map(|&(x, y)| DP::new(x, y, 0.0)).collect();
-        s.flags = if closed { 1 | 2 | 8 } else { 8 };
-        EntityType::Spline(s)
+        EntityType::Spline(Spline {
+            degree_of_curve: degree,
+            knot_values: knots,
+            control_points: pts.iter().map(|&(x, y)| DP::new(x, y, 0.0)).collect(),
+            flags: if closed { 1 | 2 | 8 } else { 8 },
+            ..Default::default()
+        })
     }
     let line = |a: (f64, f64), b: (f64, f64)| {
         EntityType::Line(Line::new(DP::new(a.0, a.1, 0.0), DP::new(b.0, b.1, 0.0)))
