@@ -591,3 +591,121 @@ fn write_dxf_samples() {
     d.add_entity(on("0", EntityType::Circle(c)));
     d.save_file(data("bad/off_plane.dxf")).unwrap();
 }
+
+// ------------------------------------------------------------- reader details
+
+fn svg(text: &str, opts: &ReadOptions) -> Result<Loaded, graspfn::PartError> {
+    read::parse_bytes(text.as_bytes(), read::Format::Svg, "t", opts)
+}
+
+#[test]
+fn svg_subpaths_groups_and_what_is_not_drawn() {
+    // A square with a square subpath inside: the inner one is its hole.
+    let l = svg(
+        r#"<svg xmlns="http://www.w3.org/2000/svg"><path id="donut" d="M0 0 H10 V10 H0 Z M3 3 H7 V7 H3 Z"/></svg>"#,
+        &ReadOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(l.part.holes.len(), 1);
+    assert!((analyze(&l.part).unwrap().area - 84.0).abs() < 1e-12);
+    // Hidden elements, defs and open paths are not read; <use> is named in a warning.
+    let text = r##"<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink">
+        <defs><rect id="big" width="100" height="100"/></defs>
+        <rect width="90" height="90" display="none"/>
+        <rect width="80" height="80" style="fill: red; display:none"/>
+        <use xlink:href="#big"/>
+        <path d="M 0 0 L 50 50"/>
+        <g id="grp" transform="translate(200 0)"><rect width="2" height="1"/><rect x="5" width="3" height="1"/></g>
+        <polygon id="tri" points="0,0 4,0 0,3"/>
+      </svg>"##;
+    let l = svg(text, &ReadOptions::default()).unwrap();
+    let w = l.warnings.join("\n");
+    assert!(w.contains("<use>"), "{w}");
+    assert!(w.contains("open subpaths"), "{w}");
+    assert!(
+        (analyze(&l.part).unwrap().area - 6.0).abs() < 1e-12,
+        "the triangle"
+    );
+    // A group chooses among its own outlines: the larger rectangle.
+    let l = svg(text, &element("grp")).unwrap();
+    assert!((analyze(&l.part).unwrap().area - 3.0).abs() < 1e-12);
+    // Errors name the element.
+    let e = svg(
+        r#"<svg xmlns="http://www.w3.org/2000/svg"><g transform="scale(1 0)"><rect width="1" height="1"/></g></svg>"#,
+        &ReadOptions::default(),
+    )
+    .unwrap_err();
+    assert!(
+        e.to_string().starts_with("g at line 1: the transform"),
+        "{e}"
+    );
+    let e = svg(
+        r#"<svg xmlns="http://www.w3.org/2000/svg"><svg id="inner"/></svg>"#,
+        &ReadOptions::default(),
+    )
+    .unwrap_err();
+    assert_eq!(e.place, "svg#inner");
+    let e = svg(
+        r#"<svg xmlns="http://www.w3.org/2000/svg"><rect id="r" width="-1" height="1"/></svg>"#,
+        &ReadOptions::default(),
+    )
+    .unwrap_err();
+    assert_eq!(e.to_string(), "rect#r: width is negative");
+}
+
+#[test]
+fn svg_arcs_stay_circular_and_ellipses_exact() {
+    // A disc from two arc commands: circular arcs, so the diameter is a ramp.
+    let l = svg(
+        r#"<svg xmlns="http://www.w3.org/2000/svg"><path d="M 0 0 A 5 5 0 0 1 10 0 A 5 5 0 0 1 0 0 Z"/></svg>"#,
+        &ReadOptions::default(),
+    )
+    .unwrap();
+    assert!(l
+        .part
+        .outline
+        .arcs
+        .iter()
+        .all(|a| matches!(a, graspfn::arc::Arc::Circular(_))));
+    let a = analyze(&l.part).unwrap();
+    assert!((a.area - 25.0 * PI).abs() < 1e-9);
+    assert!(
+        a.plan(graspfn::PlanKind::Squeeze).is_err(),
+        "a disc has no plan"
+    );
+    // A rotated ellipse by arcs: semi-axes 6 and 2 turned by 30° (clockwise on screen,
+    // so −30° once y is up): d has its minimum 4 at −30° and its maximum 12 at 60°.
+    let l = svg(
+        r#"<svg xmlns="http://www.w3.org/2000/svg"><path d="M 5.196152422706632 3 A 6 2 30 1 1 -5.196152422706632 -3 A 6 2 30 1 1 5.196152422706632 3 Z"/></svg>"#,
+        &ReadOptions::default(),
+    )
+    .unwrap();
+    let a = analyze(&l.part).unwrap();
+    assert!((a.area - 12.0 * PI).abs() < 1e-9, "{}", a.area);
+    assert_extrema(
+        &a.diameter,
+        &[(Kind::Max, 60.0, 12.0), (Kind::Min, 150.0, 4.0)],
+        1e-9,
+        1e-9,
+        "rotated ellipse",
+    );
+}
+
+#[test]
+fn units_convert_json_and_dxf() {
+    let opts = |u: &str| ReadOptions {
+        units: Some(u.into()),
+        ..ReadOptions::default()
+    };
+    let flint = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/flint.json");
+    let cm = read::read_file_with(flint, &opts("cm")).unwrap();
+    assert_eq!(cm.part.units.as_deref(), Some("cm"));
+    let a = analyze(&cm.part).unwrap();
+    assert!((a.diameter.extrema[0].value - 1.08597800073).abs() < 1e-10);
+    let inch = load("stadium.dxf", &opts("in"));
+    let a = analyze(&inch.part).unwrap();
+    assert!((a.diameter.extrema[1].value - 14.0 / 25.4).abs() < 1e-12);
+    // A unitless drawing is only labelled.
+    let l = load("d_shape.dxf", &opts("furlong"));
+    assert_eq!(l.part.units.as_deref(), Some("furlong"));
+}

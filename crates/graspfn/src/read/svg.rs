@@ -29,7 +29,7 @@ use crate::read::drawing::{self, is_degenerate, transform_arc, Curve, Ellipse, O
 use crate::read::{units, Loaded, ReadOptions};
 use kurbo::Affine;
 use roxmltree::{Document, Node, NodeId, ParsingOptions};
-use std::f64::consts::{FRAC_PI_2, PI, TAU};
+use std::f64::consts::{FRAC_PI_2, TAU};
 use std::str::FromStr;
 use svgtypes::{Length, LengthUnit, PathParser, PathSegment, Transform, ViewBox};
 
@@ -181,6 +181,19 @@ pub fn parse(bytes: &[u8], default_name: &str, opts: &ReadOptions) -> Result<Loa
             ));
         }
         return Err(PartError::new("", msg));
+    }
+    if !found.open.is_empty() {
+        let n = found.open.len();
+        let shown: Vec<&str> = found.open.iter().take(5).map(String::as_str).collect();
+        warnings.push(format!(
+            "open subpaths and lines bound nothing, so are not read: {}{}",
+            shown.join("; "),
+            if n > 5 {
+                format!(" and {} more", n - 5)
+            } else {
+                String::new()
+            }
+        ));
     }
     let asm = drawing::assemble(found.outlines, candidates.as_deref(), "--element ID")?;
     let name = root
@@ -916,10 +929,6 @@ fn svg_arc(
     } else if !sweep && dt > 0.0 {
         dt -= TAU;
     }
-    if large && dt.abs() < PI {
-        // Rounding when the arc is exactly half an ellipse.
-        dt = if sweep { dt.abs() } else { -dt.abs() };
-    }
     let e = Ellipse {
         c,
         u: Vec2::new(rx * cp, rx * sp),
@@ -1005,7 +1014,7 @@ mod tests {
             panic!()
         };
         assert!((e.u.hypot() - 1.0).abs() < 1e-12 && e.c.to_vec2().hypot() < 1e-12);
-        assert!((e.dt + PI).abs() < 1e-12);
+        assert!((e.dt + std::f64::consts::PI).abs() < 1e-12);
     }
 
     #[test]
