@@ -301,6 +301,33 @@ fn lwpolyline_with_bulges() {
     );
 }
 
+/// A bulge of 0.5 on the chord (0, 0)–(4, 0): included angle θ = 4·atan(0.5),
+/// counterclockwise, radius 2.5, center (2, 1.5), so the arc bulges below the chord: a
+/// circular segment of area r²(θ − sin θ)/2 whose centroid is 4r·sin³(θ/2)/(3(θ − sin θ))
+/// below the center. With extrusion (0, 0, −1) the same numbers mirror it in x.
+#[test]
+fn a_bulge_bends_the_right_way_and_extrusion_mirrors() {
+    let th = 4.0 * 0.5f64.atan();
+    let r = 2.5;
+    let area = r * r * (th - th.sin()) / 2.0;
+    let y = 1.5 - 4.0 * r * (th / 2.0).sin().powi(3) / (3.0 * (th - th.sin()));
+    for (layer, x) in [("0", 2.0), ("MIRRORED", -2.0)] {
+        let a = analysis(
+            "segment.dxf",
+            &ReadOptions {
+                layer: Some(layer.into()),
+                ..ReadOptions::default()
+            },
+        );
+        assert!((a.area - area).abs() < 1e-12, "{layer}: {}", a.area);
+        assert!(
+            (a.center_of_mass - Point::new(x, y)).hypot() < 1e-12,
+            "{layer}: {:?}",
+            a.center_of_mass
+        );
+    }
+}
+
 /// The flint stone as one clamped cubic SPLINE whose interior knots have multiplicity 3:
 /// its Bézier pieces are the flint's three arcs, so its extrema are the JSON's.
 #[test]
@@ -540,6 +567,17 @@ fn write_dxf_samples() {
         ),
     ));
     d.save_file(data("d_shape.dxf")).unwrap();
+
+    // A circular segment: chord (0, 0)–(4, 0) and a bulge of 0.5; on layer MIRRORED the
+    // same vertices with extrusion (0, 0, −1).
+    let mut d = drawing();
+    d.add_entity(on("0", lw(&[(0.0, 0.0, 0.5), (4.0, 0.0, 0.0)], true)));
+    let mut m = on("MIRRORED", lw(&[(0.0, 0.0, 0.5), (4.0, 0.0, 0.0)], true));
+    if let EntityType::LwPolyline(p) = &mut m.specific {
+        p.extrusion_direction = dxf::Vector::new(0.0, 0.0, -1.0);
+    }
+    d.add_entity(m);
+    d.save_file(data("segment.dxf")).unwrap();
 
     // Bad input: an open loop (the D shape without its left side).
     let mut d = drawing();
