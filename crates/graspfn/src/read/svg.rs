@@ -725,7 +725,6 @@ fn path(name: &str, d: &str) -> Result<Vec<Sub>, PartError> {
     let mut subs: Vec<Sub> = Vec::new();
     let mut cur: Option<Sub> = None;
     let mut pos = Point::ZERO;
-    let mut start = Point::ZERO;
     let mut started = false;
     // The reflected control points of S and T.
     let mut last_cubic: Option<Point> = None;
@@ -753,7 +752,6 @@ fn path(name: &str, d: &str) -> Result<Vec<Sub>, PartError> {
                 subs.push(sub);
             }
             pos = at(abs, x, y);
-            start = pos;
             started = true;
             cur = Some(Sub {
                 start: pos,
@@ -842,7 +840,6 @@ fn path(name: &str, d: &str) -> Result<Vec<Sub>, PartError> {
                 sub.closed = true;
                 sub.end = sub.start;
                 pos = sub.start;
-                start = pos;
                 if let Some(done) = cur.take() {
                     subs.push(done);
                 }
@@ -857,7 +854,6 @@ fn path(name: &str, d: &str) -> Result<Vec<Sub>, PartError> {
         last_cubic = cubic;
         last_quad = quad;
     }
-    let _ = start;
     if let Some(sub) = cur.take() {
         subs.push(sub);
     }
