@@ -67,3 +67,29 @@ fn warnings_go_to_standard_error_and_options_choose() {
     let out = graspfn(&["analyze", "flint.svg", "--units", "mm"]);
     assert!(String::from_utf8_lossy(&out.stdout).contains(" mm"));
 }
+
+#[test]
+fn a_drawing_on_standard_input_is_json_and_the_message_says_what_it_is() {
+    use std::io::Write;
+    use std::process::Stdio;
+    let svg = std::fs::read(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../graspfn/tests/data/flint.svg"
+    ))
+    .unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_graspfn"))
+        .args(["analyze", "-"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child.stdin.take().unwrap().write_all(&svg).unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("this is an SVG drawing: name the file .svg"),
+        "{err}"
+    );
+}

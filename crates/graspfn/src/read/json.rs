@@ -30,7 +30,11 @@ pub fn input_from_bytes(bytes: &[u8], default_name: &str) -> Result<PartInput, P
         };
         PartError::new(
             format!("line {}, column {}", e.line(), e.column()),
-            format!("{what}: {}", strip_position(&e.to_string())),
+            format!(
+                "{what}: {}{}",
+                strip_position(&e.to_string()),
+                drawing_hint(bytes)
+            ),
         )
     })?;
     input_from_value(&value, default_name)
@@ -39,6 +43,21 @@ pub fn input_from_bytes(bytes: &[u8], default_name: &str) -> Result<PartInput, P
 /// Parses a part from a string (see [`parse_part_bytes`]).
 pub fn parse_part(text: &str) -> Result<Part, PartError> {
     parse_part_bytes(text.as_bytes(), "part")
+}
+
+/// A hint for a drawing read as JSON (from standard input, or a file without the
+/// drawing's extension).
+fn drawing_hint(bytes: &[u8]) -> &'static str {
+    let start = bytes.trim_ascii_start();
+    let head = &start[..start.len().min(4096)];
+    let has = |w: &[u8]| head.windows(w.len()).any(|x| x == w);
+    if start.starts_with(b"<") && has(b"<svg") {
+        " (this is an SVG drawing: name the file .svg)"
+    } else if start.starts_with(b"0") && has(b"SECTION") {
+        " (this is a DXF drawing: name the file .dxf)"
+    } else {
+        ""
+    }
 }
 
 fn strip_position(s: &str) -> String {
