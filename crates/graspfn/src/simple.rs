@@ -330,15 +330,23 @@ impl Status {
         s: u32,
         below: &impl Fn(u32, u32) -> Ordering,
     ) -> Option<(Option<u32>, Option<u32>)> {
-        let (c, i) = self.lower_bound(s, below);
-        if self.at_or_next(c, i) != Some(s) {
-            return None;
-        }
-        // `at_or_next` may have skipped empty chunks; find the real position.
-        let (mut c, mut i) = (c, i);
-        while self.chunks[c].get(i) != Some(&s) {
-            c += 1;
-            i = 0;
+        // `s` is at the lower bound, or further on among the segments that compare equal
+        // to it (collinear ones, such as consecutive edges on one line, which meet only
+        // at their shared vertex); empty chunks are skipped.
+        let (mut c, mut i) = self.lower_bound(s, below);
+        loop {
+            while c < self.chunks.len() && i >= self.chunks[c].len() {
+                c += 1;
+                i = 0;
+            }
+            let x = *self.chunks.get(c)?.get(i)?;
+            if x == s {
+                break;
+            }
+            if below(x, s) != Ordering::Equal {
+                return None;
+            }
+            i += 1;
         }
         let lo = self.prev(c, i);
         self.chunks[c].remove(i);
@@ -391,6 +399,23 @@ mod tests {
             p(0., 2.),
         ];
         assert!(find_crossing(&eight).is_some());
+    }
+
+    #[test]
+    fn a_segment_is_found_among_collinear_ones_on_removal() {
+        // Consecutive edges on one line compare equal; removing the first must find it
+        // behind the second instead of giving up (and falling back to brute force).
+        let pts = [p(0., 0.), p(1., 0.), p(2., 0.), p(1., 1.)];
+        let loops = [&pts[..]];
+        let segs = Segments::new(&loops);
+        let below = |s: u32, t: u32| compare(segs.sorted(s as usize), segs.sorted(t as usize));
+        assert_eq!(below(0, 1), Ordering::Equal);
+        let mut status = Status::default();
+        status.insert(0, &below);
+        status.insert(1, &below);
+        assert!(status.remove(0, &below).is_some());
+        assert!(status.remove(1, &below).is_some());
+        assert_eq!(find_crossing(&pts), None);
     }
 
     #[test]
