@@ -75,7 +75,11 @@ pub fn arc_moments(a: &Arc, o: Point) -> (f64, Vec2) {
                 f(p, d)
             };
             let scale = (c.center - o).hypot() + c.radius;
-            adaptive(&g, 0.0, 1.0, 1e-15 * scale.powi(3), 0)
+            // Points on the arc carry rounding errors in proportion to their distance
+            // from the origin (not from `o`): a tolerance below them would refine to the
+            // depth limit everywhere (2^24 intervals, minutes).
+            let far = c.center.to_vec2().hypot() + c.radius;
+            adaptive(&g, 0.0, 1.0, 1e-14 * scale * scale * (scale + far), 0)
         }
     };
     (r[0], Vec2::new(r[1], r[2]))
@@ -86,7 +90,11 @@ pub fn arc_length(b: &crate::arc::RationalBezier) -> f64 {
     let g = |t: f64| [b.deriv(t).hypot()];
     let bx = b.control_box();
     let size = (bx.hi - bx.lo).hypot().max(1e-300);
-    adaptive(&g, 0.0, 1.0, 1e-15 * size, 0)[0]
+    // The derivative of a rational curve is computed with rounding errors in proportion
+    // to its distance from the origin: a tolerance below them would refine to the
+    // depth limit everywhere (2^24 intervals).
+    let far = bx.lo.to_vec2().hypot().max(bx.hi.to_vec2().hypot());
+    adaptive(&g, 0.0, 1.0, 1e-14 * (size + far), 0)[0]
 }
 
 /// Nodes and weights of 16-point Gauss–Legendre on `[0, 1]`, by Newton's method on the
