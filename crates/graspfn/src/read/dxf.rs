@@ -166,9 +166,9 @@ pub fn parse(bytes: &[u8], default_name: &str, opts: &ReadOptions) -> Result<Loa
     }
     let outlines = loops(pieces)?;
     let how = if layers.len() > 1 && opts.layer.is_none() {
-        "--layer NAME, or by deleting the others"
+        "--layer NAME"
     } else {
-        "a drawing of that outline alone"
+        "--layer NAME, after putting it on a layer of its own"
     };
     let asm = drawing::assemble(outlines, None, how)?;
     let (units_name, mm) = match units(drawing.header.default_drawing_units) {
