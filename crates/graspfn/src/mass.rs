@@ -65,9 +65,9 @@ pub fn arc_moments(a: &Arc, o: Point) -> (f64, Vec2) {
                 gauss_legendre(&g, 0.0, 1.0)
             } else {
                 // `scale` bounds the homogeneous coordinates; the integrand's rounding
-                // errors reach 1e-15 of its cube, so a tolerance there would refine to
-                // the depth limit (2^24 intervals).
-                adaptive(&g, 0.0, 1.0, 1e-14 * scale.powi(3).max(1e-300), 0)
+                // errors reach 1e-14 of its cube (a long ellipse), so a tolerance there
+                // would refine to the depth limit (2^24 intervals).
+                adaptive(&g, 0.0, 1.0, 1e-13 * scale.powi(3).max(1e-300), 0)
             }
         }
         Arc::Circular(c) => {
