@@ -1,6 +1,6 @@
 //! The `graspfn` command: a thin layer over the library, per the conventions' "Command
-//! line": `analyze` and `plan`, tables for people or `--json`, and exit status 0
-//! (success), 1 (the part has no plan) or 2 (bad input or usage). Never a panic.
+//! line": `analyze`, `plan` and `report`, tables for people or `--json`, and exit status
+//! 0 (success), 1 (the part has no plan) or 2 (bad input or usage). Never a panic.
 
 use clap::{Parser, Subcommand};
 use graspfn::report::{json, table};
@@ -20,15 +20,17 @@ struct Cli {
 enum Command {
     /// Extrema of the diameter and radius functions, and the transfer functions.
     Analyze {
-        /// The part file (`.json`), or `-` for JSON on standard input.
+        /// The part file (`.json`, `.svg`, `.dxf`), or `-` for JSON on standard input.
         part: String,
         /// Print the report JSON instead of a table.
         #[arg(long)]
         json: bool,
+        #[command(flatten)]
+        read: ReadArgs,
     },
     /// The shortest plan that orients the part from any orientation.
     Plan {
-        /// The part file (`.json`), or `-` for JSON on standard input.
+        /// The part file (`.json`, `.svg`, `.dxf`), or `-` for JSON on standard input.
         part: String,
         /// Plan push-grasps (orienting up to the push-grasp symmetry, usually 360°)
         /// instead of squeezes (at best up to 180°).
@@ -37,11 +39,13 @@ enum Command {
         /// Print the plan JSON instead of a table.
         #[arg(long)]
         json: bool,
+        #[command(flatten)]
+        read: ReadArgs,
     },
     /// Pictures (SVG) and one self-contained HTML page: the part and its extrema, the
     /// diameter and radius functions, the transfer functions, and traces of both plans.
     Report {
-        /// The part file (`.json`), or `-` for JSON on standard input.
+        /// The part file (`.json`, `.svg`, `.dxf`), or `-` for JSON on standard input.
         part: String,
         /// The directory to write into (created if missing).
         #[arg(short = 'o', long = "out", value_name = "DIR")]
@@ -54,7 +58,35 @@ enum Command {
             value_name = "DEG,…"
         )]
         starts: Option<Vec<f64>>,
+        #[command(flatten)]
+        read: ReadArgs,
     },
+}
+
+/// How to read a drawing.
+#[derive(clap::Args)]
+struct ReadArgs {
+    /// SVG: the id of the element (or group) whose outline is the part; by default the
+    /// closed outline of largest area.
+    #[arg(long, value_name = "ID")]
+    element: Option<String>,
+    /// DXF: the layer whose entities make the part; by default every layer.
+    #[arg(long, value_name = "NAME")]
+    layer: Option<String>,
+    /// The unit of length (mm, cm, m, in, ft, pt, px, …): coordinates are converted to it
+    /// where the file says how long its unit is, and taken to be in it where not.
+    #[arg(long, value_name = "U")]
+    units: Option<String>,
+}
+
+impl ReadArgs {
+    fn options(self) -> read::ReadOptions {
+        read::ReadOptions {
+            element: self.element,
+            layer: self.layer,
+            units: self.units,
+        }
+    }
 }
 
 fn main() -> ExitCode {
@@ -82,41 +114,35 @@ fn main() -> ExitCode {
     }
 }
 
-fn load(path: &str) -> Result<Analysis, ExitCode> {
-    let part = read::read_file(path).map_err(|e| {
+/// Reads a part (printing the reader's warnings) and analyses it; errors are printed and
+/// become exit status 2.
+fn load(path: &str, opts: &read::ReadOptions) -> Result<(graspfn::Part, Analysis), ExitCode> {
+    let loaded = read::read_file_with(path, opts).map_err(|e| {
         eprintln!("error: {e}");
         ExitCode::from(2)
     })?;
-    analyze(&part).map_err(|e| {
-        match e {
-            graspfn::Error::Part(p) => eprintln!("error: {path}: {p}"),
-            graspfn::Error::Analysis(a) => eprintln!("error: {path}: {a}"),
-        }
-        ExitCode::from(2)
-    })
-}
-
-/// The part and its analysis, for `report` (which draws the real outline and holes).
-fn load_part(path: &str) -> Result<(graspfn::Part, Analysis), ExitCode> {
-    let part = read::read_file(path).map_err(|e| {
-        eprintln!("error: {e}");
-        ExitCode::from(2)
-    })?;
-    match analyze(&part) {
-        Ok(a) => Ok((part, a)),
-        Err(graspfn::Error::Part(p)) => {
-            eprintln!("error: {path}: {p}");
-            Err(ExitCode::from(2))
-        }
-        Err(graspfn::Error::Analysis(a)) => {
-            eprintln!("error: {path}: {a}");
+    for w in &loaded.warnings {
+        eprintln!("warning: {path}: {w}");
+    }
+    match analyze(&loaded.part) {
+        Ok(a) => Ok((loaded.part, a)),
+        Err(e) => {
+            match e {
+                graspfn::Error::Part(p) => eprintln!("error: {path}: {}", loaded.rename(p)),
+                graspfn::Error::Analysis(a) => eprintln!("error: {path}: {a}"),
+            }
             Err(ExitCode::from(2))
         }
     }
 }
 
 /// `graspfn report`: every file written, exit 0 even without a plan (the pictures say so).
-fn report(path: &str, out: &std::path::Path, starts: Option<Vec<f64>>) -> ExitCode {
+fn report(
+    path: &str,
+    out: &std::path::Path,
+    starts: Option<Vec<f64>>,
+    read: &read::ReadOptions,
+) -> ExitCode {
     let mut opts = graspfn::report::ReportOptions::default();
     if let Some(s) = starts {
         if s.is_empty() || s.len() > 24 || s.iter().any(|x| !x.is_finite()) {
@@ -125,7 +151,7 @@ fn report(path: &str, out: &std::path::Path, starts: Option<Vec<f64>>) -> ExitCo
         }
         opts.starts_deg = s;
     }
-    let (part, a) = match load_part(path) {
+    let (part, a) = match load(path, read) {
         Ok(x) => x,
         Err(c) => return c,
     };
@@ -159,9 +185,9 @@ fn print_json<T: serde::Serialize>(v: &T) -> ExitCode {
 
 fn run(cli: Cli) -> ExitCode {
     match cli.command {
-        Command::Analyze { part, json } => {
-            let a = match load(&part) {
-                Ok(a) => a,
+        Command::Analyze { part, json, read } => {
+            let a = match load(&part, &read.options()) {
+                Ok((_, a)) => a,
                 Err(c) => return c,
             };
             if json {
@@ -175,9 +201,10 @@ fn run(cli: Cli) -> ExitCode {
             part,
             push_grasp,
             json,
+            read,
         } => {
-            let a = match load(&part) {
-                Ok(a) => a,
+            let a = match load(&part, &read.options()) {
+                Ok((_, a)) => a,
                 Err(c) => return c,
             };
             let kind = if push_grasp {
@@ -200,6 +227,11 @@ fn run(cli: Cli) -> ExitCode {
                 }
             }
         }
-        Command::Report { part, out, starts } => report(&part, &out, starts),
+        Command::Report {
+            part,
+            out,
+            starts,
+            read,
+        } => report(&part, &out, starts, &read.options()),
     }
 }
