@@ -9,10 +9,16 @@ use crate::arc::{Arc, CircularArc, RationalBezier, MAX_DEGREE};
 use crate::error::PartError;
 use crate::geom::Point;
 use crate::part::{LoopInput, Part};
+use crate::read::PartInput;
 use serde_json::{Map, Value};
 
 /// Parses a part file's text; `default_name` names a part whose file gives no name.
 pub fn parse_part_bytes(bytes: &[u8], default_name: &str) -> Result<Part, PartError> {
+    input_from_bytes(bytes, default_name)?.build()
+}
+
+/// Parses a part file's text into a part not yet validated.
+pub fn input_from_bytes(bytes: &[u8], default_name: &str) -> Result<PartInput, PartError> {
     if bytes.iter().all(|b| b.is_ascii_whitespace()) {
         return Err(PartError::new("", "the file is empty"));
     }
@@ -24,15 +30,34 @@ pub fn parse_part_bytes(bytes: &[u8], default_name: &str) -> Result<Part, PartEr
         };
         PartError::new(
             format!("line {}, column {}", e.line(), e.column()),
-            format!("{what}: {}", strip_position(&e.to_string())),
+            format!(
+                "{what}: {}{}",
+                strip_position(&e.to_string()),
+                drawing_hint(bytes)
+            ),
         )
     })?;
-    part_from_value(&value, default_name)
+    input_from_value(&value, default_name)
 }
 
 /// Parses a part from a string (see [`parse_part_bytes`]).
 pub fn parse_part(text: &str) -> Result<Part, PartError> {
     parse_part_bytes(text.as_bytes(), "part")
+}
+
+/// A hint for a drawing read as JSON (from standard input, or a file without the
+/// drawing's extension).
+fn drawing_hint(bytes: &[u8]) -> &'static str {
+    let start = bytes.trim_ascii_start();
+    let head = &start[..start.len().min(4096)];
+    let has = |w: &[u8]| head.windows(w.len()).any(|x| x == w);
+    if start.starts_with(b"<") && has(b"<svg") {
+        " (this is an SVG drawing: name the file .svg)"
+    } else if start.starts_with(b"0") && has(b"SECTION") {
+        " (this is a DXF drawing: name the file .dxf)"
+    } else {
+        ""
+    }
 }
 
 fn strip_position(s: &str) -> String {
@@ -44,6 +69,11 @@ fn strip_position(s: &str) -> String {
 
 /// A part from an already parsed JSON value.
 pub fn part_from_value(value: &Value, default_name: &str) -> Result<Part, PartError> {
+    input_from_value(value, default_name)?.build()
+}
+
+/// A part not yet validated from an already parsed JSON value.
+pub fn input_from_value(value: &Value, default_name: &str) -> Result<PartInput, PartError> {
     let obj = value.as_object().ok_or_else(|| {
         PartError::new(
             "",
@@ -105,7 +135,13 @@ pub fn part_from_value(value: &Value, default_name: &str) -> Result<Part, PartEr
         None | Some(Value::Null) => None,
         Some(v) => Some(point(v, || "center_of_mass".to_string())?),
     };
-    Part::new(name, units, outline, holes, center_of_mass)
+    Ok(PartInput {
+        name,
+        units,
+        outline,
+        holes,
+        center_of_mass,
+    })
 }
 
 fn hole(v: &Value, place: &str) -> Result<LoopInput, PartError> {
