@@ -1,5 +1,5 @@
 //! The `graspfn` command: a thin layer over the library, per the conventions' "Command
-//! line": `analyze`, `plan` and `report`, tables for people or `--json`, and exit status
+//! line": `analyze`, `plan`, `report` and `serve` (the web page, in `graspfn-web`), tables for people or `--json`, and exit status
 //! 0 (success), 1 (the part has no plan) or 2 (bad input or usage). Never a panic.
 
 use clap::{Parser, Subcommand};
@@ -60,6 +60,25 @@ enum Command {
         starts: Option<Vec<f64>>,
         #[command(flatten)]
         read: ReadArgs,
+    },
+    /// A local web page (draw or drop a part, see its functions, watch its plans) and a
+    /// JSON API (`POST /api/analyze`, `/api/plan`, `/api/report`).
+    Serve {
+        /// The port (0: any free one; the address is printed).
+        #[arg(long, default_value_t = 8080)]
+        port: u16,
+        /// The address to listen on; only this machine by default.
+        #[arg(long, default_value = "127.0.0.1")]
+        host: String,
+        /// The largest part file a request may carry, MiB.
+        #[arg(long, default_value_t = 16.0, value_name = "MIB")]
+        max_body_mib: f64,
+        /// The longest one computation may take, seconds.
+        #[arg(long, default_value_t = 20.0, value_name = "SECONDS")]
+        time_limit: f64,
+        /// How many computations run at once (default: one per core).
+        #[arg(long, value_name = "N")]
+        workers: Option<usize>,
     },
 }
 
@@ -170,6 +189,27 @@ fn report(
     }
 }
 
+/// `graspfn serve`: runs until Ctrl-C; exit 2 when the address cannot be had.
+fn serve(host: &str, port: u16, mib: f64, secs: f64, workers: Option<usize>) -> ExitCode {
+    let mut config = graspfn_web::Config::default();
+    if !(mib.is_finite() && mib > 0.0 && secs.is_finite() && secs > 0.0 && secs < 1e9) {
+        eprintln!("error: --max-body-mib and --time-limit must be positive numbers");
+        return ExitCode::from(2);
+    }
+    config.body_limit = (mib * 1024.0 * 1024.0).min(usize::MAX as f64) as usize;
+    config.time_limit = std::time::Duration::from_secs_f64(secs);
+    if let Some(n) = workers.filter(|&n| n > 0) {
+        config.workers = n;
+    }
+    match graspfn_web::run(host, port, config) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: graspfn serve on {host}:{port}: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
 fn print_json<T: serde::Serialize>(v: &T) -> ExitCode {
     match serde_json::to_string_pretty(v) {
         Ok(s) => {
@@ -233,5 +273,12 @@ fn run(cli: Cli) -> ExitCode {
             starts,
             read,
         } => report(&part, &out, starts, &read.options()),
+        Command::Serve {
+            port,
+            host,
+            max_body_mib,
+            time_limit,
+            workers,
+        } => serve(&host, port, max_body_mib, time_limit, workers),
     }
 }

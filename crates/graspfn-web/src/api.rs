@@ -1,0 +1,606 @@
+//! The JSON API: a part file's content as the request body, the command line's answers
+//! (`graspfn analyze --json`, `graspfn plan [--push-grasp] --json`, `graspfn report`)
+//! as the response.
+//!
+//! Query parameters, all optional:
+//!
+//! * `format=json|svg|dxf`: the part file's format; else the extension of `name`
+//!   (`.json`, `.svg`, `.dxf`), else sniffed from the content ([`sniff`]);
+//! * `name=FILE`: the file's name: its stem names a part whose file gives no name (as
+//!   the command line names it after its file), its extension may give the format;
+//! * `element=ID`, `layer=NAME`, `units=U`: the command line's `--element`, `--layer`,
+//!   `--units`;
+//! * `/api/plan`: `push_grasp=true` (or `kind=push-grasp`) for a push-grasp plan;
+//! * `/api/report`: `bundle=json` for every file of the report as JSON instead of the
+//!   HTML page, `starts=0,90,40,180` for the traces (`--starts`);
+//! * `/api/view`: `starts=…` for the animation and the traces.
+//!
+//! An unknown parameter is an error (400), so that a misspelt option is never ignored.
+
+use crate::view;
+use crate::AppState;
+use axum::body::{Body, Bytes};
+use axum::extract::rejection::QueryRejection;
+use axum::extract::{Query, State};
+use axum::http::{header, HeaderMap, HeaderValue, StatusCode};
+use axum::response::{IntoResponse, Response};
+use axum::routing::{get, post};
+use axum::Router;
+use graspfn::read::{self, Format, Loaded, ReadOptions};
+use graspfn::report::{self, json, ReportOptions};
+use graspfn::{analyze, Analysis, PlanKind};
+use http_body_util::{BodyExt, LengthLimitError, Limited};
+use serde::Serialize;
+use std::path::Path;
+
+/// The API's routes.
+pub fn routes() -> Router<AppState> {
+    Router::new()
+        .route("/api/analyze", post(analyze_route))
+        .route("/api/plan", post(plan_route))
+        .route("/api/report", post(report_route))
+        .route("/api/view", post(view_route))
+        .route("/api/limits", get(limits_route))
+}
+
+/// An error answer: a status code and `{"error", "place", "kind", …}`.
+///
+/// | status | kind | when |
+/// |---|---|---|
+/// | 400 | `bad-input` | the reader's or the part's error (the command line's exit status 2), a bad query parameter, an unreadable body |
+/// | 404 | `not-found` | no such route |
+/// | 405 | `method-not-allowed` | e.g. `GET /api/analyze` |
+/// | 413 | `too-large` | the body is larger than the limit |
+/// | 422 | `no-plan` | the part has no plan (exit status 1), with the reason |
+/// | 422 | `analysis-failed` | the computation broke down on this part |
+/// | 500 | `internal` | a bug (a panic in the computation) |
+/// | 503 | `busy` | every worker stayed busy for the whole time limit |
+/// | 504 | `timeout` | the computation ran past the time limit |
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ApiError {
+    /// The status code.
+    pub status: StatusCode,
+    /// A word for programs.
+    pub kind: &'static str,
+    /// The message, for people (a reader's error as `place: message`).
+    pub error: String,
+    /// The place in the part file, when known.
+    pub place: Option<String>,
+    /// Why there is no plan (`no-plan` only).
+    pub reason: Option<String>,
+}
+
+#[derive(Serialize)]
+struct ErrorBody<'a> {
+    error: &'a str,
+    place: Option<&'a str>,
+    kind: &'a str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    reason: Option<&'a str>,
+}
+
+impl ApiError {
+    fn new(status: StatusCode, kind: &'static str, error: impl Into<String>) -> Self {
+        ApiError {
+            status,
+            kind,
+            error: error.into(),
+            place: None,
+            reason: None,
+        }
+    }
+
+    /// 400 for a part file's error.
+    pub fn part(e: graspfn::PartError) -> Self {
+        ApiError {
+            place: (!e.place.is_empty()).then(|| e.place.clone()),
+            ..ApiError::new(StatusCode::BAD_REQUEST, "bad-input", e.to_string())
+        }
+    }
+
+    /// 400 for a bad request (a parameter, say).
+    pub fn bad(place: &str, msg: impl Into<String>) -> Self {
+        let msg = msg.into();
+        ApiError {
+            place: Some(place.to_string()),
+            ..ApiError::new(StatusCode::BAD_REQUEST, "bad-input", format!("{place}: {msg}"))
+        }
+    }
+
+    /// 422: no plan.
+    pub fn no_plan(e: &graspfn::NoPlan) -> Self {
+        ApiError {
+            reason: Some(e.reason.clone()),
+            ..ApiError::new(StatusCode::UNPROCESSABLE_ENTITY, "no-plan", e.to_string())
+        }
+    }
+
+    fn too_large(limit: usize) -> Self {
+        ApiError::new(
+            StatusCode::PAYLOAD_TOO_LARGE,
+            "too-large",
+            format!("the part file is larger than this server's limit of {limit} bytes (graspfn serve --max-body-mib raises it)"),
+        )
+    }
+}
+
+impl IntoResponse for ApiError {
+    fn into_response(self) -> Response {
+        let body = ErrorBody {
+            error: &self.error,
+            place: self.place.as_deref(),
+            kind: self.kind,
+            reason: self.reason.as_deref(),
+        };
+        let mut s = serde_json::to_string_pretty(&body).unwrap_or_else(|_| "{}".into());
+        s.push('\n');
+        let mut r = (self.status, s).into_response();
+        r.headers_mut().insert(
+            header::CONTENT_TYPE,
+            HeaderValue::from_static("application/json"),
+        );
+        r
+    }
+}
+
+/// 404 for any other path.
+pub async fn not_found() -> ApiError {
+    ApiError::new(StatusCode::NOT_FOUND, "not-found", "no such page or API route")
+}
+
+/// 405 for a known path with another method.
+pub async fn method_not_allowed() -> ApiError {
+    ApiError::new(
+        StatusCode::METHOD_NOT_ALLOWED,
+        "method-not-allowed",
+        "method not allowed here: the API routes take POST with a part file as the body",
+    )
+}
+
+/// The request's options, from the query string.
+#[derive(Clone, Debug, Default)]
+pub struct Params {
+    /// The format, if given (`format`, or the extension of `name`).
+    pub format: Option<Format>,
+    /// The default name of the part (the stem of `name`, else `part`).
+    pub stem: String,
+    /// `element`, `layer`, `units`.
+    pub read: ReadOptions,
+    /// `/api/plan`: push-grasp.
+    pub push_grasp: bool,
+    /// `/api/report`: every file as JSON.
+    pub bundle_json: bool,
+    /// Initial orientations of the traces and the animation, degrees.
+    pub starts: Option<Vec<f64>>,
+}
+
+/// Which parameters a route takes besides the readers' ones.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Route {
+    Analyze,
+    Plan,
+    Report,
+    View,
+}
+
+fn truthy(key: &str, v: &str) -> Result<bool, ApiError> {
+    match v.to_ascii_lowercase().as_str() {
+        "" | "1" | "true" | "yes" | "on" => Ok(true),
+        "0" | "false" | "no" | "off" => Ok(false),
+        _ => Err(ApiError::bad(key, format!("'{v}' is not true or false"))),
+    }
+}
+
+fn parse_params(
+    q: Result<Query<Vec<(String, String)>>, QueryRejection>,
+    route: Route,
+) -> Result<Params, ApiError> {
+    let Query(pairs) = q.map_err(|e| ApiError::bad("query", e.body_text()))?;
+    let mut p = Params {
+        stem: "part".into(),
+        ..Params::default()
+    };
+    let mut seen: Vec<&str> = Vec::new();
+    let mut format_given = false;
+    let mut name_format = None;
+    for (k, v) in &pairs {
+        if seen.contains(&k.as_str()) {
+            return Err(ApiError::bad(k, "given twice"));
+        }
+        seen.push(k);
+        match (k.as_str(), route) {
+            ("format", _) => {
+                format_given = true;
+                p.format = Some(match v.to_ascii_lowercase().as_str() {
+                    "json" => Format::Json,
+                    "svg" => Format::Svg,
+                    "dxf" => Format::Dxf,
+                    _ => return Err(ApiError::bad("format", format!("'{v}' is not json, svg or dxf"))),
+                });
+            }
+            ("name", _) => {
+                let path = Path::new(v.as_str());
+                if let Some(stem) = path.file_stem().and_then(|s| s.to_str()) {
+                    if !stem.trim().is_empty() {
+                        p.stem = stem.to_string();
+                    }
+                }
+                name_format = match path
+                    .extension()
+                    .and_then(|e| e.to_str())
+                    .map(str::to_ascii_lowercase)
+                    .as_deref()
+                {
+                    Some("json") => Some(Format::Json),
+                    Some("svg") => Some(Format::Svg),
+                    Some("dxf") => Some(Format::Dxf),
+                    _ => None,
+                };
+            }
+            ("element", _) => p.read.element = Some(v.clone()),
+            ("layer", _) => p.read.layer = Some(v.clone()),
+            ("units", _) => p.read.units = Some(v.clone()),
+            ("push_grasp" | "push-grasp", Route::Plan) => p.push_grasp = truthy(k, v)?,
+            ("kind", Route::Plan) => {
+                p.push_grasp = match v.as_str() {
+                    "squeeze" => false,
+                    "push-grasp" | "push_grasp" => true,
+                    _ => return Err(ApiError::bad("kind", format!("'{v}' is not squeeze or push-grasp"))),
+                }
+            }
+            ("bundle", Route::Report) => {
+                p.bundle_json = match v.as_str() {
+                    "json" => true,
+                    "html" | "" => false,
+                    _ => return Err(ApiError::bad("bundle", format!("'{v}' is not json or html"))),
+                }
+            }
+            ("starts", Route::Report | Route::View) => {
+                let s: Result<Vec<f64>, _> =
+                    v.split(',').map(|x| x.trim().parse::<f64>()).collect();
+                match s {
+                    Ok(s) if !s.is_empty() && s.len() <= 24 && s.iter().all(|x| x.is_finite()) => {
+                        p.starts = Some(s)
+                    }
+                    _ => {
+                        return Err(ApiError::bad(
+                            "starts",
+                            "give 1 to 24 finite angles in degrees, e.g. 0,90,40,180",
+                        ))
+                    }
+                }
+            }
+            _ => {
+                return Err(ApiError::bad(
+                    k,
+                    format!("unknown parameter for this route (it takes {})", known(route)),
+                ))
+            }
+        }
+    }
+    if !format_given {
+        p.format = name_format;
+    }
+    Ok(p)
+}
+
+fn known(route: Route) -> &'static str {
+    match route {
+        Route::Analyze => "format, name, element, layer, units",
+        Route::Plan => "format, name, element, layer, units, push_grasp, kind",
+        Route::Report => "format, name, element, layer, units, bundle, starts",
+        Route::View => "format, name, element, layer, units, starts",
+    }
+}
+
+/// The format of a part file's content: the binary DXF sentinel or an ASCII DXF's first
+/// group code (a line of digits, such as `0` before `SECTION`, or `999` before a
+/// comment) → DXF; `<` → SVG; anything else → JSON. A byte-order mark and leading white
+/// space are skipped.
+pub fn sniff(bytes: &[u8]) -> Format {
+    if bytes.starts_with(b"AutoCAD Binary DXF") {
+        return Format::Dxf;
+    }
+    let b = bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(bytes);
+    let start = b
+        .iter()
+        .position(|c| !c.is_ascii_whitespace())
+        .unwrap_or(b.len());
+    let b = &b[start..];
+    if b.starts_with(b"<") {
+        return Format::Svg;
+    }
+    let line_end = b.iter().position(|&c| c == b'\n').unwrap_or(b.len());
+    let first = b[..line_end].trim_ascii();
+    if !first.is_empty()
+        && first.len() <= 4
+        && first.iter().all(u8::is_ascii_digit)
+        && line_end < b.len()
+    {
+        return Format::Dxf;
+    }
+    Format::Json
+}
+
+/// Reads the body, at most `limit` bytes: 413 past it.
+async fn read_body(headers: &HeaderMap, body: Body, limit: usize) -> Result<Bytes, ApiError> {
+    if let Some(len) = headers
+        .get(header::CONTENT_LENGTH)
+        .and_then(|v| v.to_str().ok())
+        .and_then(|v| v.parse::<u64>().ok())
+    {
+        if len > limit as u64 {
+            return Err(ApiError::too_large(limit));
+        }
+    }
+    match Limited::new(body, limit).collect().await {
+        Ok(c) => Ok(c.to_bytes()),
+        Err(e) if e.downcast_ref::<LengthLimitError>().is_some() => {
+            Err(ApiError::too_large(limit))
+        }
+        Err(e) => Err(ApiError::bad(
+            "body",
+            format!("could not read the request: {e}"),
+        )),
+    }
+}
+
+/// A part read and analysed.
+pub struct Analysed {
+    /// The part as read, with the reader's warnings.
+    pub loaded: Loaded,
+    /// Its analysis.
+    pub analysis: Analysis,
+}
+
+/// Reads a part from a body and analyses it (on a worker thread): 400 for the reader's
+/// errors, renamed into the file's own places for the analysis's.
+pub fn load(bytes: &[u8], p: &Params) -> Result<Analysed, ApiError> {
+    let format = p.format.unwrap_or_else(|| sniff(bytes));
+    let loaded = read::parse_bytes(bytes, format, &p.stem, &p.read).map_err(ApiError::part)?;
+    match analyze(&loaded.part) {
+        Ok(analysis) => Ok(Analysed { loaded, analysis }),
+        Err(graspfn::Error::Part(e)) => Err(ApiError::part(loaded.rename(e))),
+        Err(graspfn::Error::Analysis(e)) => Err(ApiError::new(
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "analysis-failed",
+            e.to_string(),
+        )),
+    }
+}
+
+/// Runs `f` on a blocking worker thread: waits at most the time limit for a free
+/// worker (503 past it), then at most the time limit for the answer (504 past it).
+/// The worker's permit moves into the thread, so a computation past its limit keeps
+/// its worker until it really ends.
+pub async fn compute<T, F>(state: &AppState, f: F) -> Result<T, ApiError>
+where
+    T: Send + 'static,
+    F: FnOnce() -> Result<T, ApiError> + Send + 'static,
+{
+    let limit = state.config.time_limit;
+    let secs = limit.as_secs_f64();
+    let permit = match tokio::time::timeout(limit, state.workers.clone().acquire_owned()).await {
+        Ok(Ok(p)) => p,
+        Ok(Err(_)) => {
+            return Err(ApiError::new(
+                StatusCode::SERVICE_UNAVAILABLE,
+                "busy",
+                "the server is shutting down",
+            ))
+        }
+        Err(_) => {
+            return Err(ApiError::new(
+                StatusCode::SERVICE_UNAVAILABLE,
+                "busy",
+                format!("every worker stayed busy for {secs} s, this server's time limit: try again later"),
+            ))
+        }
+    };
+    let task = tokio::task::spawn_blocking(move || {
+        let _permit = permit;
+        f()
+    });
+    match tokio::time::timeout(limit, task).await {
+        Ok(Ok(r)) => r,
+        Ok(Err(e)) => {
+            let msg = if e.is_panic() {
+                let p = e.into_panic();
+                p.downcast_ref::<&str>()
+                    .map(|s| s.to_string())
+                    .or_else(|| p.downcast_ref::<String>().cloned())
+                    .unwrap_or_else(|| "unknown".into())
+            } else {
+                "cancelled".into()
+            };
+            Err(ApiError::new(
+                StatusCode::INTERNAL_SERVER_ERROR,
+                "internal",
+                format!("internal error in graspfn ({msg}); please report it with the part file"),
+            ))
+        }
+        Err(_) => Err(ApiError::new(
+            StatusCode::GATEWAY_TIMEOUT,
+            "timeout",
+            format!(
+                "the computation took longer than this server's time limit of {secs} s \
+                 (graspfn serve --time-limit raises it; the command line has no limit)"
+            ),
+        )),
+    }
+}
+
+/// Pretty JSON and a newline, as the command line prints it.
+fn json_response<T: Serialize>(v: &T) -> Response {
+    match serde_json::to_string_pretty(v) {
+        Ok(mut s) => {
+            s.push('\n');
+            (
+                [(header::CONTENT_TYPE, HeaderValue::from_static("application/json"))],
+                s,
+            )
+                .into_response()
+        }
+        Err(e) => ApiError::new(
+            StatusCode::INTERNAL_SERVER_ERROR,
+            "internal",
+            format!("could not write JSON: {e}"),
+        )
+        .into_response(),
+    }
+}
+
+type Q = Result<Query<Vec<(String, String)>>, QueryRejection>;
+
+async fn prepare(
+    state: &AppState,
+    q: Q,
+    route: Route,
+    headers: &HeaderMap,
+    body: Body,
+) -> Result<(Params, Bytes), ApiError> {
+    let p = parse_params(q, route)?;
+    let bytes = read_body(headers, body, state.config.body_limit).await?;
+    Ok((p, bytes))
+}
+
+async fn analyze_route(
+    State(state): State<AppState>,
+    q: Q,
+    headers: HeaderMap,
+    body: Body,
+) -> Result<Response, ApiError> {
+    let (p, bytes) = prepare(&state, q, Route::Analyze, &headers, body).await?;
+    let r = compute(&state, move || {
+        load(&bytes, &p).map(|a| json::analysis_report(&a.analysis))
+    })
+    .await?;
+    Ok(json_response(&r))
+}
+
+async fn plan_route(
+    State(state): State<AppState>,
+    q: Q,
+    headers: HeaderMap,
+    body: Body,
+) -> Result<Response, ApiError> {
+    let (p, bytes) = prepare(&state, q, Route::Plan, &headers, body).await?;
+    let r = compute(&state, move || {
+        let a = load(&bytes, &p)?;
+        let kind = if p.push_grasp {
+            PlanKind::PushGrasp
+        } else {
+            PlanKind::Squeeze
+        };
+        a.analysis
+            .plan(kind)
+            .map(|plan| json::plan_report(&plan))
+            .map_err(|e| ApiError::no_plan(&e))
+    })
+    .await?;
+    Ok(json_response(&r))
+}
+
+/// One file of a report bundle.
+#[derive(Serialize)]
+struct BundleFile {
+    name: String,
+    content: String,
+}
+
+/// `/api/report?bundle=json`.
+#[derive(Serialize)]
+struct Bundle {
+    files: Vec<BundleFile>,
+    warnings: Vec<String>,
+}
+
+async fn report_route(
+    State(state): State<AppState>,
+    q: Q,
+    headers: HeaderMap,
+    body: Body,
+) -> Result<Response, ApiError> {
+    let (p, bytes) = prepare(&state, q, Route::Report, &headers, body).await?;
+    let bundle = p.bundle_json;
+    let r = compute(&state, move || {
+        let a = load(&bytes, &p)?;
+        let mut opts = ReportOptions::default();
+        if let Some(s) = &p.starts {
+            opts.starts_deg = s.clone();
+        }
+        let rep = report::build_report(&a.loaded.part, &a.analysis, &opts);
+        Ok((rep, a.loaded.warnings))
+    })
+    .await?;
+    let (rep, warnings) = r;
+    if bundle {
+        return Ok(json_response(&Bundle {
+            files: rep
+                .files
+                .into_iter()
+                .map(|(name, content)| BundleFile { name, content })
+                .collect(),
+            warnings,
+        }));
+    }
+    let page = rep.file("index.html").unwrap_or_default().to_string();
+    Ok((
+        [(
+            header::CONTENT_TYPE,
+            HeaderValue::from_static("text/html; charset=utf-8"),
+        )],
+        page,
+    )
+        .into_response())
+}
+
+async fn view_route(
+    State(state): State<AppState>,
+    q: Q,
+    headers: HeaderMap,
+    body: Body,
+) -> Result<Response, ApiError> {
+    let (p, bytes) = prepare(&state, q, Route::View, &headers, body).await?;
+    let r = compute(&state, move || {
+        let a = load(&bytes, &p)?;
+        Ok(view::view(&a.loaded, &a.analysis, p.starts.as_deref()))
+    })
+    .await?;
+    Ok(json_response(&r))
+}
+
+/// `GET /api/limits`.
+#[derive(Serialize)]
+struct Limits {
+    body_limit_bytes: usize,
+    time_limit_s: f64,
+    workers: usize,
+    version: &'static str,
+}
+
+async fn limits_route(State(state): State<AppState>) -> Response {
+    json_response(&Limits {
+        body_limit_bytes: state.config.body_limit,
+        time_limit_s: state.config.time_limit.as_secs_f64(),
+        workers: state.config.workers,
+        version: env!("CARGO_PKG_VERSION"),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sniffing() {
+        assert_eq!(sniff(b"{\"polygon\": []}"), Format::Json);
+        assert_eq!(sniff(b"\xef\xbb\xbf  <?xml version='1.0'?><svg/>"), Format::Svg);
+        assert_eq!(sniff(b"  0\nSECTION\n  2\nHEADER\n"), Format::Dxf);
+        assert_eq!(sniff(b"0\r\nSECTION\r\n"), Format::Dxf);
+        assert_eq!(sniff(b"999\ncomment\n  0\nSECTION\n"), Format::Dxf);
+        assert_eq!(sniff(b"AutoCAD Binary DXF\r\n\x1a\x00"), Format::Dxf);
+        assert_eq!(sniff(b"12"), Format::Json);
+        assert_eq!(sniff(b""), Format::Json);
+    }
+}
