@@ -103,7 +103,11 @@ impl ApiError {
         let msg = msg.into();
         ApiError {
             place: Some(place.to_string()),
-            ..ApiError::new(StatusCode::BAD_REQUEST, "bad-input", format!("{place}: {msg}"))
+            ..ApiError::new(
+                StatusCode::BAD_REQUEST,
+                "bad-input",
+                format!("{place}: {msg}"),
+            )
         }
     }
 
@@ -145,7 +149,11 @@ impl IntoResponse for ApiError {
 
 /// 404 for any other path.
 pub async fn not_found() -> ApiError {
-    ApiError::new(StatusCode::NOT_FOUND, "not-found", "no such page or API route")
+    ApiError::new(
+        StatusCode::NOT_FOUND,
+        "not-found",
+        "no such page or API route",
+    )
 }
 
 /// 405 for a known path with another method.
@@ -215,7 +223,12 @@ fn parse_params(
                     "json" => Format::Json,
                     "svg" => Format::Svg,
                     "dxf" => Format::Dxf,
-                    _ => return Err(ApiError::bad("format", format!("'{v}' is not json, svg or dxf"))),
+                    _ => {
+                        return Err(ApiError::bad(
+                            "format",
+                            format!("'{v}' is not json, svg or dxf"),
+                        ))
+                    }
                 });
             }
             ("name", _) => {
@@ -245,14 +258,24 @@ fn parse_params(
                 p.push_grasp = match v.as_str() {
                     "squeeze" => false,
                     "push-grasp" | "push_grasp" => true,
-                    _ => return Err(ApiError::bad("kind", format!("'{v}' is not squeeze or push-grasp"))),
+                    _ => {
+                        return Err(ApiError::bad(
+                            "kind",
+                            format!("'{v}' is not squeeze or push-grasp"),
+                        ))
+                    }
                 }
             }
             ("bundle", Route::Report) => {
                 p.bundle_json = match v.as_str() {
                     "json" => true,
                     "html" | "" => false,
-                    _ => return Err(ApiError::bad("bundle", format!("'{v}' is not json or html"))),
+                    _ => {
+                        return Err(ApiError::bad(
+                            "bundle",
+                            format!("'{v}' is not json or html"),
+                        ))
+                    }
                 }
             }
             ("starts", Route::Report | Route::View) => {
@@ -273,7 +296,10 @@ fn parse_params(
             _ => {
                 return Err(ApiError::bad(
                     k,
-                    format!("unknown parameter for this route (it takes {})", known(route)),
+                    format!(
+                        "unknown parameter for this route (it takes {})",
+                        known(route)
+                    ),
                 ))
             }
         }
@@ -335,9 +361,7 @@ async fn read_body(headers: &HeaderMap, body: Body, limit: usize) -> Result<Byte
     }
     match Limited::new(body, limit).collect().await {
         Ok(c) => Ok(c.to_bytes()),
-        Err(e) if e.downcast_ref::<LengthLimitError>().is_some() => {
-            Err(ApiError::too_large(limit))
-        }
+        Err(e) if e.downcast_ref::<LengthLimitError>().is_some() => Err(ApiError::too_large(limit)),
         Err(e) => Err(ApiError::bad(
             "body",
             format!("could not read the request: {e}"),
@@ -393,7 +417,9 @@ where
             return Err(ApiError::new(
                 StatusCode::SERVICE_UNAVAILABLE,
                 "busy",
-                format!("every worker stayed busy for {secs} s, this server's time limit: try again later"),
+                format!(
+                "every worker stayed busy for {secs} s, this server's time limit: try again later"
+            ),
             ))
         }
     };
@@ -436,7 +462,10 @@ fn json_response<T: Serialize>(v: &T) -> Response {
         Ok(mut s) => {
             s.push('\n');
             (
-                [(header::CONTENT_TYPE, HeaderValue::from_static("application/json"))],
+                [(
+                    header::CONTENT_TYPE,
+                    HeaderValue::from_static("application/json"),
+                )],
                 s,
             )
                 .into_response()
@@ -595,7 +624,10 @@ mod tests {
     #[test]
     fn sniffing() {
         assert_eq!(sniff(b"{\"polygon\": []}"), Format::Json);
-        assert_eq!(sniff(b"\xef\xbb\xbf  <?xml version='1.0'?><svg/>"), Format::Svg);
+        assert_eq!(
+            sniff(b"\xef\xbb\xbf  <?xml version='1.0'?><svg/>"),
+            Format::Svg
+        );
         assert_eq!(sniff(b"  0\nSECTION\n  2\nHEADER\n"), Format::Dxf);
         assert_eq!(sniff(b"0\r\nSECTION\r\n"), Format::Dxf);
         assert_eq!(sniff(b"999\ncomment\n  0\nSECTION\n"), Format::Dxf);

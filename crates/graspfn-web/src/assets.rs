@@ -27,15 +27,30 @@ pub const CSP: &str = "default-src 'none'; script-src 'self'; style-src 'self' '
 pub const EXAMPLES: [(&str, &str); 11] = [
     ("flint.json", include_str!("../../../examples/flint.json")),
     ("lshape.json", include_str!("../../../examples/lshape.json")),
-    ("triangle.json", include_str!("../../../examples/triangle.json")),
-    ("rectangle.json", include_str!("../../../examples/rectangle.json")),
+    (
+        "triangle.json",
+        include_str!("../../../examples/triangle.json"),
+    ),
+    (
+        "rectangle.json",
+        include_str!("../../../examples/rectangle.json"),
+    ),
     ("square.json", include_str!("../../../examples/square.json")),
-    ("hexagon.json", include_str!("../../../examples/hexagon.json")),
+    (
+        "hexagon.json",
+        include_str!("../../../examples/hexagon.json"),
+    ),
     ("star.json", include_str!("../../../examples/star.json")),
-    ("random12.json", include_str!("../../../examples/random12.json")),
+    (
+        "random12.json",
+        include_str!("../../../examples/random12.json"),
+    ),
     ("pie.json", include_str!("../../../examples/pie.json")),
     ("disc.json", include_str!("../../../examples/disc.json")),
-    ("reuleaux.json", include_str!("../../../examples/reuleaux.json")),
+    (
+        "reuleaux.json",
+        include_str!("../../../examples/reuleaux.json"),
+    ),
 ];
 
 fn asset(body: &'static str, mime: &'static str) -> Response {
@@ -60,7 +75,10 @@ fn asset(body: &'static str, mime: &'static str) -> Response {
 async fn examples_list() -> Response {
     let names: Vec<&str> = EXAMPLES.iter().map(|(n, _)| *n).collect();
     (
-        [(header::CONTENT_TYPE, HeaderValue::from_static("application/json"))],
+        [(
+            header::CONTENT_TYPE,
+            HeaderValue::from_static("application/json"),
+        )],
         serde_json::to_string(&names).unwrap_or_default(),
     )
         .into_response()

@@ -178,11 +178,7 @@ pub fn anim_trace(an: &Analysis, kind: PlanKind, plan: &Plan, start: f64) -> Vec
                 PlanKind::Squeeze => (None, vec![], motion(an, theta, after)),
                 PlanKind::PushGrasp => {
                     let p = an.push.eval(theta);
-                    (
-                        Some(deg(p)),
-                        motion(an, theta, p),
-                        motion(an, p, after),
-                    )
+                    (Some(deg(p)), motion(an, theta, p), motion(an, p, after))
                 }
             };
             let step = AnimStep {
@@ -249,7 +245,10 @@ pub fn geometry(loaded: &Loaded, an: &Analysis) -> Geometry {
     Geometry {
         center_of_mass: [c.x, c.y],
         loops,
-        hull: simplify_closed(&hull_pts, tol).into_iter().map(pt).collect(),
+        hull: simplify_closed(&hull_pts, tol)
+            .into_iter()
+            .map(pt)
+            .collect(),
         r_max,
         bbox: [lo.x, lo.y, hi.x, hi.y],
     }
@@ -277,7 +276,9 @@ pub fn view(loaded: &Loaded, an: &Analysis, starts: Option<&[f64]>) -> View {
         opts.starts_deg = s.to_vec();
     }
     let report = build_report(&loaded.part, an, &opts);
-    let anim_starts: Vec<f64> = starts.map(<[f64]>::to_vec).unwrap_or(DEFAULT_STARTS.to_vec());
+    let anim_starts: Vec<f64> = starts
+        .map(<[f64]>::to_vec)
+        .unwrap_or(DEFAULT_STARTS.to_vec());
     let anim = |kind: PlanKind, p: &Result<Plan, graspfn::NoPlan>| {
         p.as_ref()
             .ok()
