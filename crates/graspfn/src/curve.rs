@@ -249,6 +249,31 @@ impl RationalBezier {
         }
     }
 
+    /// The same curve with its homogeneous control points divided by the power of two
+    /// nearest its largest weight: exact, and the curve, its tangents' directions and the
+    /// roots of its hodograph and curvature polynomials are unchanged. Weights given
+    /// unnormalised (all 10⁴, say) would otherwise scale every error bound derived from
+    /// the control points away from the size of what it bounds.
+    pub fn normalized(&self) -> RationalBezier {
+        let wmax = self.ctrl.iter().map(|h| h[2].abs()).fold(0.0, f64::max);
+        if !(wmax > 0.0 && wmax.is_finite()) {
+            return self.clone();
+        }
+        let k = wmax.log2().round().clamp(-1000.0, 1000.0) as i32;
+        if k == 0 {
+            return self.clone();
+        }
+        // 2^-k in two exact halves, so that neither overflows nor goes subnormal.
+        let (h1, h2) = (2f64.powi(-(k / 2)), 2f64.powi(-(k - k / 2)));
+        RationalBezier {
+            ctrl: self
+                .ctrl
+                .iter()
+                .map(|c| [c[0] * h1 * h2, c[1] * h1 * h2, c[2] * h1 * h2])
+                .collect(),
+        }
+    }
+
     /// The size of the control points, for error bounds.
     pub fn scale(&self) -> f64 {
         self.ctrl

@@ -232,9 +232,13 @@ impl Piece {
 /// A rational Bézier arc with positive weights: negates the homogeneous coordinates of a
 /// curve whose weights are all negative, and cuts it where a weight is not positive.
 /// Errors where the denominator vanishes on `[0, 1]`.
+///
+/// The pieces' weights are normalised ([`RationalBezier::normalized`]): every later error
+/// bound is taken from control points of the size of the curve, whatever the file's scale
+/// of its weights.
 pub fn positive_weights(b: &RationalBezier) -> Result<Vec<(RationalBezier, f64, f64)>, String> {
+    let mut b = b.normalized();
     let w = Bernstein::new(b.weights().collect());
-    let mut b = b.clone();
     if w.c.iter().all(|&x| x < 0.0) {
         for c in &mut b.ctrl {
             for v in c.iter_mut() {
@@ -290,6 +294,10 @@ pub fn positive_weights(b: &RationalBezier) -> Result<Vec<(RationalBezier, f64, 
 /// its coordinates before the move) while their size is the curve's own (`s`). A tiny
 /// arc far from the origin (one of 10⁵ arcs of a curve) has derivatives of its own
 /// size, far below that of its coordinates.
+///
+/// The weights are first normalised ([`RationalBezier::normalized`]), so that weights
+/// given unnormalised (all 100, say, or all 1e-3) neither inflate the bounds above the
+/// polynomials' own size nor shrink them below rounding.
 fn local_frame(b: &RationalBezier) -> (RationalBezier, Sizes) {
     let xy = |c: &RationalBezier| {
         c.ctrl
@@ -297,7 +305,8 @@ fn local_frame(b: &RationalBezier) -> (RationalBezier, Sizes) {
             .map(|h| h[0].abs().max(h[1].abs()))
             .fold(0.0, f64::max)
     };
-    let g = xy(b);
+    let b = b.normalized();
+    let g = xy(&b);
     let p0 = b.point(0.0);
     let local = b.translated(-p0.to_vec2());
     let sizes = Sizes {

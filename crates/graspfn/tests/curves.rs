@@ -281,6 +281,55 @@ fn a_flower_of_a_hundred_thousand_cubics_keeps_its_symmetry() {
     }
 }
 
+/// Homogeneous control points scaled by one factor are the same curve: weights given
+/// unnormalised (all 10⁴, all 10⁻⁴) change neither the pieces nor the extrema.
+#[test]
+fn unnormalised_weights_give_the_same_part() {
+    let base = common::curves::flower(10_000);
+    let a = analyze(&base).expect("analysis");
+    for w in [1e4, 37.0, 1e-4] {
+        let arcs = base
+            .outline
+            .arcs
+            .iter()
+            .map(|arc| match arc {
+                graspfn::arc::Arc::Bezier(b) => {
+                    graspfn::arc::Arc::Bezier(graspfn::arc::RationalBezier {
+                        ctrl: b
+                            .ctrl
+                            .iter()
+                            .map(|c| [c[0] * w, c[1] * w, c[2] * w])
+                            .collect(),
+                    })
+                }
+                other => other.clone(),
+            })
+            .collect();
+        let part = Part::new(
+            "weighted",
+            None,
+            graspfn::part::LoopInput::Arcs(arcs),
+            vec![],
+            None,
+        )
+        .expect("valid");
+        let b = analyze(&part).expect("analysis");
+        for (x, y) in [(&a.diameter, &b.diameter), (&a.radius, &b.radius)] {
+            assert_eq!(x.extrema.len(), y.extrema.len(), "w {w}");
+            for (e, f) in x.extrema.iter().zip(&y.extrema) {
+                assert_eq!(e.kind, f.kind, "w {w}");
+                assert!(
+                    angle_dist(e.angle, f.angle, x.period) < 1e-9,
+                    "w {w}: {} vs {}",
+                    e.angle,
+                    f.angle
+                );
+                assert!((e.value - f.value).abs() < 1e-9, "w {w}");
+            }
+        }
+    }
+}
+
 /// The oracle's extrema of d and r.
 struct OracleExtrema {
     d: Vec<(f64, bool)>,
