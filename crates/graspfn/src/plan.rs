@@ -107,7 +107,7 @@ pub fn plan(f: &Transfer) -> Result<Plan, NoPlan> {
     let k = f.pieces.len();
 
     // Θ₁: the widest step.
-    let Some(step) = f.widest_step() else {
+    let Some(step) = f.widest_step(STRICT) else {
         return Err(NoPlan {
             reason: "the transfer function has no step: nothing ever collapses".into(),
         });

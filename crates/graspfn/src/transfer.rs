@@ -239,12 +239,20 @@ impl Transfer {
     }
 
     /// The widest step.
-    pub fn widest_step(&self) -> Option<TransferPiece> {
-        self.pieces
-            .iter()
-            .filter(|p| matches!(p.kind, PieceKind::Step { .. }))
-            .max_by(|a, b| a.width().total_cmp(&b.width()))
-            .copied()
+    ///
+    /// Steps whose widths agree within `tie` (radians) are equally wide, and the first of
+    /// them is chosen: the choice must not depend on rounding (a part and its scaled copy,
+    /// whose two equal steps differ in the last bits, get the same plan).
+    pub fn widest_step(&self, tie: f64) -> Option<TransferPiece> {
+        let mut best: Option<TransferPiece> = None;
+        for p in &self.pieces {
+            if matches!(p.kind, PieceKind::Step { .. })
+                && best.is_none_or(|b| p.width() > b.width() + tie)
+            {
+                best = Some(*p);
+            }
+        }
+        best
     }
 
     /// Whether the function is the identity (one ramp around the circle).
