@@ -172,7 +172,15 @@ pub fn plan(f: &Transfer) -> Result<Plan, NoPlan> {
         PlanKind::Squeeze => std::f64::consts::PI,
         PlanKind::PushGrasp => TURN,
     };
-    let actions: Vec<f64> = stages.iter().map(|s| wrap(s.action, norm)).collect();
+    // An action a rounding error below a whole period is printed as 0°, not 180.00°
+    // (a part and its scaled copy would otherwise print 0° and 180°).
+    let actions: Vec<f64> = stages
+        .iter()
+        .map(|s| match wrap(s.action, norm) {
+            a if norm - a < 1e-12 => 0.0,
+            a => a,
+        })
+        .collect();
     let verified = verify(f, &actions, VERIFY_TOL, 0.0).is_ok();
     let margin = margin(f, &actions);
     let mut final_angle = wrap(image.0, t);

@@ -350,24 +350,27 @@ fn parallel_edges_give_one_minimum_each() {
     check_against_oracle(&pts, &a);
 }
 
-/// A grid polygon whose squeeze function has two steps of one width: the widest step is
-/// a tie, and its copy scaled by 10⁻³ (equal steps now differing in the last bits) must
-/// choose the same one, so the same plan. (Found by 1500 proptest cases, seed 11: the
-/// copy's plan was 90° away.)
+/// Rounding must not choose the plan. A grid polygon whose squeeze function has two
+/// steps of one width (the widest step is a tie), and a triangle whose last squeeze
+/// action falls a rounding error below 180°: their copies scaled by 10⁻³ must get the
+/// same actions, printed the same way. (Found by 1500 proptest cases, seed 11: the
+/// copies' plans were 90° apart, and 180.00° against 0.00°.)
 #[test]
-fn equal_steps_do_not_let_rounding_choose_the_plan() {
-    let pts = random_polygon(2, 39, 4412816117968322331);
-    let a = analyze(&part(&pts).expect("valid")).expect("analysis");
-    let scaled: Vec<Point> = pts
-        .iter()
-        .map(|p| Point::new(p.x * 1e-3, p.y * 1e-3))
-        .collect();
-    let b = analyze(&part(&scaled).expect("valid")).expect("analysis");
-    for kind in [PlanKind::Squeeze, PlanKind::PushGrasp] {
-        let (p, q) = (a.plan(kind).unwrap(), b.plan(kind).unwrap());
-        assert_eq!(p.actions.len(), q.actions.len());
-        for (x, y) in p.actions.iter().zip(&q.actions) {
-            assert!(angle_dist(*x, *y, TAU) <= 1e-9, "{kind:?}: {x} vs {y}");
+fn rounding_does_not_choose_the_plan() {
+    for (family, n, seed) in [(2, 39, 4412816117968322331), (1, 3, 5183930735065811698)] {
+        let pts = random_polygon(family, n, seed);
+        let a = analyze(&part(&pts).expect("valid")).expect("analysis");
+        let scaled: Vec<Point> = pts
+            .iter()
+            .map(|p| Point::new(p.x * 1e-3, p.y * 1e-3))
+            .collect();
+        let b = analyze(&part(&scaled).expect("valid")).expect("analysis");
+        for kind in [PlanKind::Squeeze, PlanKind::PushGrasp] {
+            let (p, q) = (a.plan(kind).unwrap(), b.plan(kind).unwrap());
+            assert_eq!(p.actions.len(), q.actions.len());
+            for (x, y) in p.actions.iter().zip(&q.actions) {
+                assert!((x - y).abs() <= 1e-9, "{kind:?}: {x} vs {y}");
+            }
         }
     }
 }
