@@ -450,9 +450,42 @@ fn layer_chooses_the_entities() {
 
 // ------------------------------------------------------------------- the samples
 
+/// The DXF samples of `tests/data` are written by [`write_dxf_samples`] (with the `dxf`
+/// crate, so that they are what a real DXF writer produces). This test writes them again
+/// into a scratch folder and reads both: the committed files must give the same parts,
+/// or the same errors, as the generator's. `GRASPFN_WRITE_SAMPLES=1` rewrites the
+/// committed files instead, after a change to the generator.
 #[test]
-#[ignore = "writes the DXF samples in tests/data"]
-fn write_dxf_samples() {
+fn dxf_samples_are_what_their_generator_writes() {
+    let committed = format!("{}/tests/data", env!("CARGO_MANIFEST_DIR"));
+    if std::env::var_os("GRASPFN_WRITE_SAMPLES").is_some() {
+        write_dxf_samples(std::path::Path::new(&committed));
+        return;
+    }
+    let scratch = std::env::temp_dir().join(format!("graspfn-dxf-samples-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&scratch);
+    let written = write_dxf_samples(&scratch);
+    assert!(written.len() >= 10, "{written:?}");
+    let read = |dir: &str, name: &str| {
+        read::read_file_with(&format!("{dir}/{name}"), &ReadOptions::default())
+            .map(|l| format!("{:?} {:?}", l.part.outline.arcs, l.part.holes))
+            .map_err(|e| e.to_string().replace(dir, "DIR"))
+    };
+    let scratch_dir = scratch.to_str().expect("UTF-8 temp dir").to_string();
+    for name in &written {
+        assert_eq!(read(&committed, name), read(&scratch_dir, name), "{name}");
+    }
+    let _ = std::fs::remove_dir_all(&scratch);
+}
+
+/// Writes the DXF samples into `dir` (and `dir/bad`); returns their names there.
+fn write_dxf_samples(dir: &std::path::Path) -> Vec<String> {
+    std::fs::create_dir_all(dir.join("bad")).expect("sample folder");
+    let mut written = Vec::new();
+    let mut out = |name: &str| {
+        written.push(name.to_string());
+        dir.join(name)
+    };
     use dxf::entities::{Arc as DArc, Circle, Entity, EntityType, Line, LwPolyline, Spline};
     use dxf::enums::{AcadVersion, Units};
     use dxf::{Drawing, LwPolylineVertex, Point as DP};
@@ -513,7 +546,7 @@ fn write_dxf_samples() {
         "0",
         EntityType::Circle(Circle::new(DP::new(3.0, 2.0, 0.0), 1.0)),
     ));
-    d.save_file(data("stadium.dxf")).unwrap();
+    d.save_file(out("stadium.dxf")).unwrap();
 
     let mut d = drawing();
     let flint = [
@@ -530,7 +563,7 @@ fn write_dxf_samples() {
     ];
     let knots = vec![0., 0., 0., 0., 1., 1., 1., 2., 2., 2., 3., 3., 3., 3.];
     d.add_entity(on("0", spline(3, knots, &flint, true)));
-    d.save_file(data("flint_spline.dxf")).unwrap();
+    d.save_file(out("flint_spline.dxf")).unwrap();
 
     let mut d = drawing();
     let sq = [
@@ -544,7 +577,7 @@ fn write_dxf_samples() {
     ];
     let knots: Vec<f64> = (0..11).map(|i| i as f64).collect();
     d.add_entity(on("0", spline(3, knots, &sq, true)));
-    d.save_file(data("periodic_spline.dxf")).unwrap();
+    d.save_file(out("periodic_spline.dxf")).unwrap();
 
     let mut d = drawing();
     d.add_entity(on("OUTLINE", line((6.0, 6.0), (0.0, 6.0))));
@@ -566,7 +599,7 @@ fn write_dxf_samples() {
             true,
         ),
     ));
-    d.save_file(data("d_shape.dxf")).unwrap();
+    d.save_file(out("d_shape.dxf")).unwrap();
 
     // A circular segment: chord (0, 0)–(4, 0) and a bulge of 0.5; on layer MIRRORED the
     // same vertices with extrusion (0, 0, −1).
@@ -577,7 +610,7 @@ fn write_dxf_samples() {
         p.extrusion_direction = dxf::Vector::new(0.0, 0.0, -1.0);
     }
     d.add_entity(m);
-    d.save_file(data("segment.dxf")).unwrap();
+    d.save_file(out("segment.dxf")).unwrap();
 
     // Bad input: an open loop (the D shape without its left side).
     let mut d = drawing();
@@ -587,12 +620,12 @@ fn write_dxf_samples() {
         EntityType::Arc(DArc::new(DP::new(6.0, 3.0, 0.0), 3.0, -90.0, 90.0)),
     ));
     d.add_entity(on("0", line((6.0, 0.0), (0.0, 0.0))));
-    d.save_file(data("bad/open_loop.dxf")).unwrap();
+    d.save_file(out("bad/open_loop.dxf")).unwrap();
 
     // A LINE with a coordinate that is not a number.
     let mut d = drawing();
     d.add_entity(on("0", line((0.0, 0.0), (f64::NAN, 0.0))));
-    d.save_file(data("bad/nan.dxf")).unwrap();
+    d.save_file(out("bad/nan.dxf")).unwrap();
 
     // A SPLINE of degree 11.
     let mut d = drawing();
@@ -600,7 +633,7 @@ fn write_dxf_samples() {
     let mut knots = vec![0.0; 12];
     knots.extend(vec![1.0; 12]);
     d.add_entity(on("0", spline(11, knots, &pts, false)));
-    d.save_file(data("bad/degree.dxf")).unwrap();
+    d.save_file(out("bad/degree.dxf")).unwrap();
 
     // An ARC whose start and end angles are equal.
     let mut d = drawing();
@@ -608,7 +641,7 @@ fn write_dxf_samples() {
         "0",
         EntityType::Arc(DArc::new(DP::new(0.0, 0.0, 0.0), 2.0, 30.0, 30.0)),
     ));
-    d.save_file(data("bad/zero_arc.dxf")).unwrap();
+    d.save_file(out("bad/zero_arc.dxf")).unwrap();
 
     // The D shape with its bottom drawn twice: an outline may not branch.
     let mut d = drawing();
@@ -620,14 +653,15 @@ fn write_dxf_samples() {
     d.add_entity(on("0", line((0.0, 0.0), (0.0, 6.0))));
     d.add_entity(on("0", line((6.0, 0.0), (0.0, 0.0))));
     d.add_entity(on("0", line((0.0, 0.0), (6.0, 0.0))));
-    d.save_file(data("bad/branch.dxf")).unwrap();
+    d.save_file(out("bad/branch.dxf")).unwrap();
 
     // A circle standing up, in the YZ plane.
     let mut d = drawing();
     let mut c = Circle::new(DP::new(0.0, 0.0, 0.0), 1.0);
     c.normal = dxf::Vector::new(1.0, 0.0, 0.0);
     d.add_entity(on("0", EntityType::Circle(c)));
-    d.save_file(data("bad/off_plane.dxf")).unwrap();
+    d.save_file(out("bad/off_plane.dxf")).unwrap();
+    written
 }
 
 // ------------------------------------------------------------- reader details
