@@ -4,31 +4,14 @@
 //!
 //! `cargo bench -p graspfn --bench scaling`; the figures are in the issue notes.
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use graspfn::geom::Point;
-use graspfn::part::{LoopInput, Part};
-use graspfn::{analyze, PlanKind};
-use std::f64::consts::TAU;
-use std::time::Duration;
+// The tests' oracles and part makers; here for `ellipse_polygon`.
+#[path = "../tests/common/mod.rs"]
+mod common;
 
-/// A convex polygon: `n` points at random angles on an ellipse with axes 3 and 1.
-fn ellipse_polygon(n: usize, seed: u64) -> Part {
-    let mut s = seed.max(1);
-    let mut rnd = || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let mut t: Vec<f64> = (0..n).map(|_| rnd() * TAU).collect();
-    t.sort_by(f64::total_cmp);
-    t.dedup();
-    let pts = t
-        .iter()
-        .map(|&a| Point::new(3.0 * a.cos(), a.sin()))
-        .collect();
-    Part::new("ellipse", None, LoopInput::Polygon(pts), vec![], None).expect("valid polygon")
-}
+use common::ellipse_polygon;
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use graspfn::{analyze, PlanKind};
+use std::time::Duration;
 
 fn scaling(c: &mut Criterion) {
     let mut g = c.benchmark_group("analyze");

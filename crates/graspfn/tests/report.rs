@@ -5,6 +5,7 @@
 mod common;
 
 use common::curves::flower;
+use common::ellipse_polygon;
 use graspfn::geom::{deg, wrap, Point};
 use graspfn::part::{LoopInput, Part};
 use graspfn::report::{build_report, write_report, Report, ReportOptions, FILES};
@@ -449,24 +450,6 @@ fn a_part_with_a_hole_draws_the_hole() {
     }
 }
 
-fn ellipse_polygon(n: usize) -> Part {
-    let mut s = 7u64;
-    let mut rnd = || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let mut t: Vec<f64> = (0..n).map(|_| rnd() * TAU).collect();
-    t.sort_by(f64::total_cmp);
-    t.dedup();
-    let pts = t
-        .iter()
-        .map(|&a| Point::new(3.0 * a.cos(), a.sin()))
-        .collect();
-    Part::new("ellipse", None, LoopInput::Polygon(pts), vec![], None).expect("valid polygon")
-}
-
 fn temp_dir(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("graspfn-report-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
@@ -475,7 +458,7 @@ fn temp_dir(name: &str) -> PathBuf {
 
 #[test]
 fn a_ten_thousand_arc_part_gets_a_small_report() {
-    small_report(ellipse_polygon(10_000), "ellipse");
+    small_report(ellipse_polygon(10_000, 7), "ellipse");
 }
 
 #[test]

@@ -386,19 +386,11 @@ impl BruteCurves {
     }
 }
 
-/// A five-petal flower, `r = 1 + 0.3 cos 5t`, as `n` Hermite cubic Bézier arcs:
-/// smooth, not convex, with the symmetry of the regular pentagon.
-pub fn flower(n: usize) -> graspfn::Part {
+/// A closed curve `c(t)` (point and derivative), `t ∈ [0, 2π)`, as `n` Hermite cubic
+/// Bézier arcs.
+pub fn hermite_loop(n: usize, c: impl Fn(f64) -> (Point, Vec2)) -> graspfn::Part {
     use graspfn::arc::{Arc, RationalBezier};
     use graspfn::part::LoopInput;
-    let c = |t: f64| {
-        let r = 1.0 + 0.3 * (5.0 * t).cos();
-        let dr = -1.5 * (5.0 * t).sin();
-        (
-            Point::new(r * t.cos(), r * t.sin()),
-            Vec2::new(dr * t.cos() - r * t.sin(), dr * t.sin() + r * t.cos()),
-        )
-    };
     let h = TAU / n as f64;
     let arcs = (0..n)
         .map(|i| {
@@ -412,5 +404,21 @@ pub fn flower(n: usize) -> graspfn::Part {
             ]))
         })
         .collect();
-    graspfn::Part::new("flower", None, LoopInput::Arcs(arcs), vec![], None).expect("valid curve")
+    graspfn::Part::new("curve", None, LoopInput::Arcs(arcs), vec![], None).expect("valid curve")
+}
+
+/// The five-petal flower `r = 1 + 0.3 cos 5t`: its point and derivative at `t`.
+pub fn flower_curve(t: f64) -> (Point, Vec2) {
+    let r = 1.0 + 0.3 * (5.0 * t).cos();
+    let dr = -1.5 * (5.0 * t).sin();
+    (
+        Point::new(r * t.cos(), r * t.sin()),
+        Vec2::new(dr * t.cos() - r * t.sin(), dr * t.sin() + r * t.cos()),
+    )
+}
+
+/// The flower as `n` Hermite cubic arcs: smooth, not convex, with the symmetry of the
+/// regular pentagon.
+pub fn flower(n: usize) -> graspfn::Part {
+    hermite_loop(n, flower_curve)
 }

@@ -290,6 +290,27 @@ impl Rng {
     }
 }
 
+/// A convex part: `n` points at random angles on an ellipse with axes 3 and 1 (the
+/// scaling benchmark's parts, which include this file).
+pub fn ellipse_polygon(n: usize, seed: u64) -> graspfn::Part {
+    let mut r = Rng(seed.max(1));
+    let mut t: Vec<f64> = (0..n).map(|_| r.next() * TAU).collect();
+    t.sort_by(f64::total_cmp);
+    t.dedup();
+    let pts = t
+        .iter()
+        .map(|&a| Point::new(3.0 * a.cos(), a.sin()))
+        .collect();
+    graspfn::Part::new(
+        "ellipse",
+        None,
+        graspfn::part::LoopInput::Polygon(pts),
+        vec![],
+        None,
+    )
+    .expect("valid polygon")
+}
+
 /// Random polygons: `family` 0 convex (on an ellipse), 1 star-shaped (non-convex),
 /// 2 small integer coordinates (collinear points and parallel edges).
 pub fn random_polygon(family: u8, n: usize, seed: u64) -> Vec<Point> {
