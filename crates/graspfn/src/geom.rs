@@ -47,6 +47,20 @@ pub fn wrap(x: f64, period: f64) -> f64 {
     }
 }
 
+/// `x` reduced into `[0, period)`, a value less than `eps` below the period taken as 0:
+/// a lifted angle that rounding left just under a whole period (a step target, an
+/// action) is printed as 0°, never as 180.00° or 360.00°, so that a part and its scaled
+/// copy print the same.
+#[inline]
+pub fn wrap_snap(x: f64, period: f64, eps: f64) -> f64 {
+    let r = wrap(x, period);
+    if period - r < eps {
+        0.0
+    } else {
+        r
+    }
+}
+
 /// `x` lifted by whole periods into `[lo, lo + period)`.
 #[inline]
 pub fn lift_into(x: f64, lo: f64, period: f64) -> f64 {

@@ -22,7 +22,7 @@
 //! verified ([`crate::verify`]) and its margin, the error each action may make, measured.
 
 use crate::error::NoPlan;
-use crate::geom::{wrap, TURN};
+use crate::geom::wrap_snap;
 use crate::transfer::{Breakpoint, Transfer, TransferKind};
 use crate::verify::{margin, verify, VERIFY_TOL};
 
@@ -168,25 +168,15 @@ pub fn plan(f: &Transfer) -> Result<Plan, NoPlan> {
             image = output;
         }
     }
-    let norm = match kind {
-        PlanKind::Squeeze => std::f64::consts::PI,
-        PlanKind::PushGrasp => TURN,
-    };
-    // An action a rounding error below a whole period is printed as 0°, not 180.00°
-    // (a part and its scaled copy would otherwise print 0° and 180°).
+    // Actions in [0, period): [0°, 180°) for squeezes (the jaws are symmetric),
+    // [0°, 360°) for push-grasps.
     let actions: Vec<f64> = stages
         .iter()
-        .map(|s| match wrap(s.action, norm) {
-            a if norm - a < 1e-12 => 0.0,
-            a => a,
-        })
+        .map(|s| wrap_snap(s.action, f.period, 1e-12))
         .collect();
     let verified = verify(f, &actions, VERIFY_TOL, 0.0).is_ok();
     let margin = margin(f, &actions);
-    let mut final_angle = wrap(image.0, t);
-    if t - final_angle < 1e-9 {
-        final_angle = 0.0;
-    }
+    let final_angle = wrap_snap(image.0, t, 1e-9);
     Ok(Plan {
         kind,
         final_angle,

@@ -2,7 +2,7 @@
 //! into `[0, period)`, numbers in full `f64` precision.
 
 use crate::extrema::Extrema;
-use crate::geom::{deg, wrap, Point};
+use crate::geom::{deg, wrap, wrap_snap, Point};
 use crate::plan::Plan;
 use crate::transfer::{PieceKind, Transfer};
 use crate::Analysis;
@@ -209,6 +209,9 @@ pub fn symmetry_deg(period: f64, symmetry: f64) -> f64 {
     deg(period).round() / m
 }
 
+/// Step targets less than this (radians) below a whole period are printed as 0°.
+pub const STEP_SNAP: f64 = 1e-9;
+
 /// The report of a transfer function.
 pub fn transfer_report(t: &Transfer) -> TransferReport {
     let period = deg(t.period).round();
@@ -226,7 +229,7 @@ pub fn transfer_report(t: &Transfer) -> TransferReport {
                         kind: "step",
                         from_deg: from,
                         to_deg: to,
-                        to_angle_deg: Some(wrap(deg(v), period)),
+                        to_angle_deg: Some(deg(wrap_snap(v, t.period, STEP_SNAP))),
                     },
                     PieceKind::Ramp => PieceReport {
                         kind: "ramp",

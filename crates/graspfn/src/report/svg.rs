@@ -16,7 +16,8 @@
 
 use crate::error::NoPlan;
 use crate::extrema::{Extrema, Extremum, Kind};
-use crate::geom::{deg, dir, wrap, Point, Vec2, HALF_TURN};
+use crate::geom::{deg, dir, wrap, wrap_snap, Point, Vec2, HALF_TURN};
+use crate::report::json::STEP_SNAP;
 use crate::hull::Edge;
 use crate::part::Part;
 use crate::plan::{Plan, PlanKind};
@@ -132,15 +133,9 @@ fn ang(x: f64, period_deg: f64) -> String {
     crate::report::plot::deg2(v)
 }
 
-/// `x` wrapped into `[0, period)`, a value within 10⁻⁹ rad below the period taken as 0
-/// (a lifted step target that rounding left just under a whole turn).
+/// A step target in `[0, period)` (see [`wrap_snap`]).
 fn snap(x: f64, period: f64) -> f64 {
-    let v = wrap(x, period);
-    if period - v < 1e-9 {
-        0.0
-    } else {
-        v
-    }
+    wrap_snap(x, period, STEP_SNAP)
 }
 
 /// A full-precision degree value for `data-*` attributes.

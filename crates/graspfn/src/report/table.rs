@@ -1,7 +1,8 @@
 //! Tables for people: extrema, pieces and plans, angles to 0.01°, lengths with units.
 
 use crate::extrema::Extrema;
-use crate::geom::{deg, wrap};
+use crate::geom::{deg, wrap, wrap_snap};
+use crate::report::json::STEP_SNAP;
 use crate::plan::Plan;
 use crate::report::json::symmetry_deg;
 use crate::transfer::{PieceKind, Transfer};
@@ -119,7 +120,7 @@ fn transfer_table(s: &mut String, title: &str, t: &Transfer) {
                 let _ = writeln!(
                     s,
                     "  step [{from:>7.2}°, {to:>7.2}°) → {:.2}°",
-                    wrap(deg(v), period)
+                    deg(wrap_snap(v, t.period, STEP_SNAP))
                 );
             }
             PieceKind::Ramp => {
