@@ -2,21 +2,10 @@
 //! written, exit status 0 even without a plan, 2 with the library's message for bad
 //! input or usage, never a panic.
 
+use graspfn::report::FILES;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
-
-const FILES: [&str; 9] = [
-    "part.svg",
-    "diameter.svg",
-    "radius.svg",
-    "squeeze.svg",
-    "push.svg",
-    "push_grasp.svg",
-    "plan-squeeze.svg",
-    "plan-push-grasp.svg",
-    "index.html",
-];
 
 const DISC: &str = r#"{"boundary":[{"type":"circular_arc","center":[0,0],"radius":1,"start_deg":0,"end_deg":360}]}"#;
 

@@ -443,6 +443,7 @@ fn a_part_with_a_hole_draws_the_hole() {
     );
     let r = build_report(&part, &a, &ReportOptions::default());
     let d = doc(&r, "part.svg");
+    assert_eq!(with_class(&d, "part").len(), 2, "the part on both panels");
     for p in with_class(&d, "part") {
         let path = p.attribute("d").expect("path data");
         assert_eq!(path.matches('M').count(), 2, "outline and hole: {path}");

@@ -8,7 +8,7 @@ use crate::plan::Plan;
 use crate::report::json::{
     analysis_report, plan_report, FunctionReport, PlanReport, TransferReport,
 };
-use crate::report::plot::{deg2, esc, num};
+use crate::report::plot::{deg2, esc, num, plural, unit};
 use crate::Analysis;
 use std::fmt::Write;
 
@@ -20,11 +20,7 @@ pub struct Pictures<'a> {
 
 impl Pictures<'_> {
     fn get(&self, name: &str) -> &str {
-        self.files
-            .iter()
-            .find(|(n, _)| n == name)
-            .map(|(_, s)| s.as_str())
-            .unwrap_or("")
+        super::file_in(self.files, name).unwrap_or("")
     }
 }
 
@@ -61,10 +57,6 @@ fn more_rows(s: &mut String, n: usize, cols: usize) {
             n - TABLE_LIMIT
         );
     }
-}
-
-fn unit(a: &Analysis) -> String {
-    a.units.clone().map(|u| format!(" {u}")).unwrap_or_default()
 }
 
 fn figure(s: &mut String, id: &str, file: &str, svg: &str, caption: &str) {
@@ -220,9 +212,8 @@ pub fn index_html(
     );
     let plan_line = |p: &Result<Plan, NoPlan>, what: &str| match p {
         Ok(p) => format!(
-            "{what}: {} action{}, margin ±{}°",
-            p.actions.len(),
-            if p.actions.len() == 1 { "" } else { "s" },
+            "{what}: {}, margin ±{}°",
+            plural(p.actions.len(), "action"),
             deg2(p.margin.to_degrees())
         ),
         Err(_) => format!("{what}: no plan"),

@@ -55,11 +55,16 @@ pub struct Report {
 impl Report {
     /// The contents of a file by name.
     pub fn file(&self, name: &str) -> Option<&str> {
-        self.files
-            .iter()
-            .find(|(n, _)| n == name)
-            .map(|(_, s)| s.as_str())
+        file_in(&self.files, name)
     }
+}
+
+/// The contents of the file `name` among `(name, contents)` pairs.
+fn file_in<'a>(files: &'a [(String, String)], name: &str) -> Option<&'a str> {
+    files
+        .iter()
+        .find(|(n, _)| n == name)
+        .map(|(_, s)| s.as_str())
 }
 
 /// The names of the files of a report, in the order they are written.

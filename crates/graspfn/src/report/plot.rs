@@ -47,6 +47,16 @@ pub mod colour {
 /// The font of every picture.
 pub const FONT: &str = "DejaVu Sans, Verdana, Helvetica, Arial, sans-serif";
 
+/// `n thing` or `n things`.
+pub fn plural(n: usize, thing: &str) -> String {
+    format!("{n} {thing}{}", if n == 1 { "" } else { "s" })
+}
+
+/// The part's unit after a space, or nothing.
+pub fn unit(a: &crate::Analysis) -> String {
+    a.units.clone().map(|u| format!(" {u}")).unwrap_or_default()
+}
+
 /// A number for SVG: one decimal, no trailing `.0`, no `-0`.
 pub fn n1(x: f64) -> String {
     num(x, 1)

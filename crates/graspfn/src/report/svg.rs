@@ -17,16 +17,16 @@
 use crate::error::NoPlan;
 use crate::extrema::{Extrema, Extremum, Kind};
 use crate::geom::{deg, dir, wrap, wrap_snap, Point, Vec2, HALF_TURN};
-use crate::report::json::STEP_SNAP;
 use crate::hull::Edge;
 use crate::part::Part;
 use crate::plan::{Plan, PlanKind};
 use crate::report::json::symmetry_deg;
+use crate::report::json::STEP_SNAP;
 use crate::report::plot::{
-    colour, com_symbol, esc, legend, loop_points, n1, nice_ticks, num, poly_d, simplify,
-    simplify_closed, triangle_d, wrap_text, Anchor, Axes, Frame, Key, Labels, Svg,
+    colour, com_symbol, esc, legend, loop_points, n1, nice_ticks, num, plural, poly_d, simplify,
+    simplify_closed, triangle_d, unit, wrap_text, Anchor, Axes, Frame, Key, Labels, Svg,
 };
-use crate::report::trace::{trace, TraceStep};
+use crate::report::trace::{plan_traces, TraceStep};
 use crate::transfer::{PieceKind, Transfer, TransferKind};
 use crate::Analysis;
 use std::f64::consts::FRAC_PI_2;
@@ -106,11 +106,6 @@ fn envelope(px: &[Px], e: &Extrema, ax: &Axes) -> Vec<Px> {
     out
 }
 
-/// `n thing` or `n things`.
-fn plural(n: usize, thing: &str) -> String {
-    format!("{n} {thing}{}", if n == 1 { "" } else { "s" })
-}
-
 /// The first letter in upper case.
 fn capital(s: &str) -> String {
     let mut c = s.chars();
@@ -118,10 +113,6 @@ fn capital(s: &str) -> String {
         Some(f) => f.to_uppercase().collect::<String>() + c.as_str(),
         None => String::new(),
     }
-}
-
-fn unit(a: &Analysis) -> String {
-    a.units.clone().map(|u| format!(" {u}")).unwrap_or_default()
 }
 
 /// `deg(x)` wrapped into `[0, period_deg)` and written with two decimals.
@@ -1252,10 +1243,9 @@ pub fn transfer_svg(
                 };
                 if shaded.is_empty() {
                     notes.push(format!(
-                        "{} plan of {} action{}: the first action takes every orientation, nothing to shade",
+                        "{} plan of {}: the first action takes every orientation, nothing to shade",
                         p.kind.name(),
-                        p.actions.len(),
-                        if p.actions.len() == 1 { "" } else { "s" }
+                        plural(p.actions.len(), "action"),
                     ));
                 } else {
                     notes.push(format!("shaded: {what}; action 1 takes every orientation"));
@@ -1587,7 +1577,7 @@ pub fn plan_svg(
     let f = transfer_of(a, tkind);
     let pd = deg(f.period).round();
     let starts: Vec<f64> = starts_deg.iter().map(|d| d.to_radians()).collect();
-    let traces: Vec<Vec<TraceStep>> = starts.iter().map(|&s| trace(f, &p.actions, s)).collect();
+    let traces = plan_traces(f, p, &starts);
 
     // Each cell: a square drawing and a strip of text under it.
     let cell = 176.0;
@@ -1623,9 +1613,8 @@ pub fn plan_svg(
     svg.text(
         (20.0, 46.0),
         &format!(
-            "{} action{} at world angles {}; oriented up to {}°, margin ±{}° per action, {}",
-            p.actions.len(),
-            if p.actions.len() == 1 { "" } else { "s" },
+            "{} at world angles {}; oriented up to {}°, margin ±{}° per action, {}",
+            plural(p.actions.len(), "action"),
             acts.join(", "),
             num(symmetry_deg(p.period, p.symmetry), 4),
             crate::report::plot::deg2(deg(p.margin)),
@@ -1724,14 +1713,7 @@ pub fn plan_svg(
         } else {
             svg.text(
                 (20.0, y - 6.0),
-                &format!(
-                    "{} {r}",
-                    if kind == PlanKind::Squeeze {
-                        "squeeze"
-                    } else {
-                        "push-grasp"
-                    }
-                ),
+                &format!("{} {r}", kind.name()),
                 "font-weight=\"bold\"",
             );
             svg.text(

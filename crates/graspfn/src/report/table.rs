@@ -2,16 +2,13 @@
 
 use crate::extrema::Extrema;
 use crate::geom::{deg, wrap, wrap_snap};
-use crate::report::json::STEP_SNAP;
 use crate::plan::Plan;
 use crate::report::json::symmetry_deg;
+use crate::report::json::STEP_SNAP;
+use crate::report::plot::{plural, unit};
 use crate::transfer::{PieceKind, Transfer};
 use crate::Analysis;
 use std::fmt::Write;
-
-fn unit(a: &Analysis) -> String {
-    a.units.clone().map(|u| format!(" {u}")).unwrap_or_default()
-}
 
 fn num(x: f64) -> String {
     let s = format!("{x:.4}");
@@ -136,12 +133,12 @@ pub fn plan_table(name: &str, p: &Plan) -> String {
     let n = p.actions.len();
     let _ = writeln!(
         s,
-        "{} plan for {name}: {n} action{}, orienting the part up to {:.2}°",
+        "{} plan for {name}: {}, orienting the part up to {:.2}°",
         match p.kind {
             crate::plan::PlanKind::Squeeze => "Squeeze",
             crate::plan::PlanKind::PushGrasp => "Push-grasp",
         },
-        if n == 1 { "" } else { "s" },
+        plural(n, "action"),
         symmetry_deg(p.period, p.symmetry),
     );
     for (i, (a, st)) in p.actions.iter().zip(&p.stages).enumerate() {
