@@ -128,8 +128,9 @@ impl Namer<'_> {
 }
 
 impl Part {
-    /// Validates a part. `outline_name` is how the file names the outline (`boundary`
-    /// or `polygon`); holes are named `holes[k]`.
+    /// Validates a part. Errors name the outline `polygon` or `boundary` (as the file
+    /// gives it) and holes `holes[k]`; a loop given as a polygon has its places named by
+    /// vertices and edges, any other by arcs.
     pub fn new(
         name: impl Into<String>,
         units: Option<String>,
@@ -142,6 +143,20 @@ impl Part {
             LoopInput::Arcs(_) => "boundary",
         };
         let hole_prefixes: Vec<String> = (0..holes.len()).map(|k| format!("holes[{k}]")).collect();
+        // Each loop's name, and whether the file gave it as a polygon (by input, not by
+        // shape: a drawing's straight hole is still a loop of arcs).
+        let loop_names: Vec<(String, bool)> = std::iter::once(&outline)
+            .chain(&holes)
+            .enumerate()
+            .map(|(k, l)| {
+                let name = if k == 0 {
+                    outline_prefix.to_string()
+                } else {
+                    hole_prefixes[k - 1].clone()
+                };
+                (name, matches!(l, LoopInput::Polygon(_)))
+            })
+            .collect();
         let count = loop_len(&outline) + holes.iter().map(loop_len).sum::<usize>();
         if count > ARC_LIMIT {
             return Err(PartError::new(
@@ -184,18 +199,11 @@ impl Part {
             .collect();
         let refs: Vec<&[Point]> = flat.iter().map(|v| v.0.as_slice()).collect();
         if let Some(c) = find_crossing_in(&refs) {
-            let prefix = |l: usize| -> String {
-                if l == 0 {
-                    outline_prefix.to_string()
-                } else {
-                    hole_prefixes[l - 1].clone()
-                }
-            };
             let name = |l: usize, i: usize| -> String {
                 let lp = &loops[l];
                 let namer = Namer {
-                    prefix: &prefix(l),
-                    polygon: lp.polygonal && (l > 0 || outline_prefix == "polygon"),
+                    prefix: &loop_names[l].0,
+                    polygon: loop_names[l].1,
                 };
                 namer.segment(lp.origin[flat[l].1[i]].index, lp.arcs.len())
             };
@@ -234,14 +242,7 @@ impl Part {
         let loops: Vec<Loop> = loops
             .into_iter()
             .enumerate()
-            .map(|(k, l)| {
-                let place = if k == 0 {
-                    outline_prefix.to_string()
-                } else {
-                    hole_prefixes[k - 1].clone()
-                };
-                orient_loop(l, &place, &tolerance)
-            })
+            .map(|(k, l)| orient_loop(l, &loop_names[k].0, &tolerance))
             .collect::<Result<_, _>>()?;
         let mut loops = loops;
         let outline = loops.remove(0);

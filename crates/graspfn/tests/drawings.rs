@@ -781,3 +781,23 @@ fn units_convert_json_and_dxf() {
     let l = load("d_shape.dxf", &opts("furlong"));
     assert_eq!(l.part.units.as_deref(), Some("furlong"));
 }
+
+/// Places in a drawing are named in the drawing's terms, holes too: two overlapping
+/// straight holes (rects) are named by their elements, never by the JSON's
+/// `holes[k] edge i (vertex …)`.
+#[test]
+fn overlapping_holes_are_named_by_their_elements() {
+    let e = svg(
+        r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 20 20">
+             <rect id="plate" x="0" y="0" width="20" height="20"/>
+             <rect id="h1" x="2" y="2" width="6" height="6"/>
+             <rect id="h2" x="5" y="5" width="6" height="6"/>
+           </svg>"#,
+        &ReadOptions::default(),
+    )
+    .map(|_| ())
+    .unwrap_err()
+    .to_string();
+    assert!(!e.contains("holes[") && !e.contains("vertex"), "{e}");
+    assert!(e.contains("rect#h1") && e.contains("rect#h2"), "{e}");
+}
