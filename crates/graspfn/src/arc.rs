@@ -56,6 +56,34 @@ pub struct CircularArc {
 }
 
 impl Arc {
+    /// Moves the start to `p` (an end within the join tolerance of its neighbour's):
+    /// a segment's end point, a Bézier curve's first control point (weight kept); a
+    /// circular arc is exact and stays.
+    pub fn snap_start(&mut self, p: Point) {
+        match self {
+            Arc::Segment { from, .. } => *from = p,
+            Arc::Bezier(b) => {
+                if let Some(c) = b.ctrl.first_mut() {
+                    *c = [p.x * c[2], p.y * c[2], c[2]];
+                }
+            }
+            Arc::Circular(_) => {}
+        }
+    }
+
+    /// Moves the end to `p`, as [`Arc::snap_start`] does the start.
+    pub fn snap_end(&mut self, p: Point) {
+        match self {
+            Arc::Segment { to, .. } => *to = p,
+            Arc::Bezier(b) => {
+                if let Some(c) = b.ctrl.last_mut() {
+                    *c = [p.x * c[2], p.y * c[2], c[2]];
+                }
+            }
+            Arc::Circular(_) => {}
+        }
+    }
+
     /// The point at `t = 0`.
     pub fn start(&self) -> Point {
         match self {

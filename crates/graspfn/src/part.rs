@@ -614,7 +614,7 @@ fn join(
                 ),
             ));
         }
-        snap_start(&mut arcs[i], prev);
+        arcs[i].snap_start(prev);
     }
     let last = arcs[n - 1].end();
     if !near(last, arcs[0].start()) {
@@ -627,36 +627,12 @@ fn join(
         ));
     }
     let first = arcs[0].start();
-    snap_end(&mut arcs[n - 1], first);
+    arcs[n - 1].snap_end(first);
     Ok((arcs, origin))
 }
 
 fn fmt_gap(p: Point, a: Point, b: Point) -> String {
     format!("{:.6e}", (p - a).hypot().min((p - b).hypot()))
-}
-
-fn snap_start(a: &mut Arc, p: Point) {
-    match a {
-        Arc::Segment { from, .. } => *from = p,
-        Arc::Bezier(b) => {
-            if let Some(c) = b.ctrl.first_mut() {
-                *c = [p.x * c[2], p.y * c[2], c[2]];
-            }
-        }
-        Arc::Circular(_) => {}
-    }
-}
-
-fn snap_end(a: &mut Arc, p: Point) {
-    match a {
-        Arc::Segment { to, .. } => *to = p,
-        Arc::Bezier(b) => {
-            if let Some(c) = b.ctrl.last_mut() {
-                *c = [p.x * c[2], p.y * c[2], c[2]];
-            }
-        }
-        Arc::Circular(_) => {}
-    }
 }
 
 fn has_three_non_collinear(pts: &[Point]) -> bool {

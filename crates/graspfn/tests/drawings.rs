@@ -1,8 +1,9 @@
 //! Drawings as input: SVG and DXF sample files in `tests/data/`, written for these tests,
 //! read into parts whose extrema, areas and centers of mass are known by hand.
 //!
-//! The DXF samples are made by the `dxf` crate: `cargo test --release -p graspfn --test
-//! drawings -- --ignored write_dxf_samples` writes them again.
+//! The DXF samples are made by the `dxf` crate (`write_dxf_samples`);
+//! `GRASPFN_WRITE_SAMPLES=1 cargo test --release -p graspfn --test drawings dxf_samples`
+//! writes them again.
 
 use graspfn::extrema::Kind;
 use graspfn::read::{self, Loaded, ReadOptions};

@@ -8,17 +8,18 @@ use graspfn::read::{self, ReadOptions};
 #[test]
 fn fuzz_findings_are_read_and_analysed() {
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../fuzz/artifacts-found");
-    let mut n = 0;
+    let (mut files, mut analysed) = (0, 0);
     for e in std::fs::read_dir(dir).unwrap() {
         let path = e.unwrap().path();
         let p = path.to_str().unwrap();
-        n += 1;
+        files += 1;
         let Ok(l) = read::read_file_with(p, &ReadOptions::default()) else {
             continue;
         };
         let Ok(a) = graspfn::analyze(&l.part) else {
             continue;
         };
+        analysed += 1;
         // A sound answer: a positive area, the center of mass strictly inside the hull
         // (every radius minimum positive), and d between its extrema.
         assert!(a.area > 0.0, "{p}");
@@ -31,7 +32,7 @@ fn fuzz_findings_are_read_and_analysed() {
                 (l.min(e.value), h.max(e.value))
             });
         for k in 0..64 {
-            let d = graspfn::extrema::diameter_at(&a.hull, k as f64 / 64.0 * std::f64::consts::PI);
+            let d = a.diameter_at(k as f64 / 64.0 * std::f64::consts::PI);
             assert!(
                 a.diameter.extrema.is_empty()
                     || (d >= lo - a.tolerance.value && d <= hi + a.tolerance.value),
@@ -41,5 +42,7 @@ fn fuzz_findings_are_read_and_analysed() {
         let _ = a.plan(graspfn::PlanKind::Squeeze);
         let _ = a.plan(graspfn::PlanKind::PushGrasp);
     }
-    assert!(n >= 4);
+    // Every finding is a valid part: a reader that refused them all would pass the loop.
+    assert!(files >= 6);
+    assert_eq!(analysed, files);
 }

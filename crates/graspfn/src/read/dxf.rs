@@ -710,7 +710,7 @@ fn loops(pieces: Vec<Piece>) -> Result<Vec<Outline>, PartError> {
                 }
             }
             if let (Some(prev), Some(c)) = (curves.last(), cs.first_mut()) {
-                snap_start(&mut c.arc, prev.arc.end());
+                c.arc.snap_start(prev.arc.end());
             }
             curves.extend(cs);
         }
@@ -727,18 +727,6 @@ fn loops(pieces: Vec<Piece>) -> Result<Vec<Outline>, PartError> {
         outlines.push(Outline::new(name, curves));
     }
     Ok(outlines)
-}
-
-fn snap_start(a: &mut Arc, p: Point) {
-    match a {
-        Arc::Segment { from, .. } => *from = p,
-        Arc::Bezier(b) => {
-            if let Some(c) = b.ctrl.first_mut() {
-                *c = [p.x * c[2], p.y * c[2], c[2]];
-            }
-        }
-        Arc::Circular(_) => {}
-    }
 }
 
 #[cfg(test)]
