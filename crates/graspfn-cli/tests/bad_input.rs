@@ -2,12 +2,10 @@
 //! prints exactly the message of its row (one line, naming the file and the place),
 //! never a panic. The table and the program cannot drift apart.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+mod common;
 
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
+use common::{root, run_in};
+use std::path::Path;
 
 /// The table's rows: (bad input, command, message), backticks taken off.
 fn rows() -> Vec<(String, String, String)> {
@@ -62,11 +60,8 @@ fn every_row_of_the_bad_input_table_gets_its_message_and_exit_status_2() {
             .split_whitespace()
             .map(|a| a.replace("$TMP", &tmp_s))
             .collect();
-        let out = Command::new(env!("CARGO_BIN_EXE_graspfn"))
-            .args(&args)
-            .current_dir(&data)
-            .output()
-            .expect("graspfn runs");
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let out = run_in(&data, &args, None);
         let err = String::from_utf8_lossy(&out.stderr).replace(&tmp_s, "$TMP");
         assert_eq!(out.status.code(), Some(2), "{what}: {command}: {err}");
         assert_eq!(err.trim_end(), message, "{what}: {command}");

@@ -1,27 +1,14 @@
 //! `graspfn analyze` and `plan` on drawings: `.svg` and `.dxf` like `.json`, with
 //! `--element`, `--layer` and `--units`, and warnings on standard error.
 
-use serde_json::Value;
-use std::process::{Command, Output};
+mod common;
 
+use common::{json, root, run_in};
+use std::process::Output;
+
+/// `graspfn ARGS` among the test drawings.
 fn graspfn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_graspfn"))
-        .args(args)
-        .current_dir(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../graspfn/tests/data"
-        ))
-        .output()
-        .expect("graspfn runs")
-}
-
-fn json(out: &Output) -> Value {
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("valid JSON")
+    run_in(&root().join("crates/graspfn/tests/data"), args, None)
 }
 
 #[test]
@@ -70,22 +57,8 @@ fn warnings_go_to_standard_error_and_options_choose() {
 
 #[test]
 fn a_drawing_on_standard_input_is_json_and_the_message_says_what_it_is() {
-    use std::io::Write;
-    use std::process::Stdio;
-    let svg = std::fs::read(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../graspfn/tests/data/flint.svg"
-    ))
-    .unwrap();
-    let mut child = Command::new(env!("CARGO_BIN_EXE_graspfn"))
-        .args(["analyze", "-"])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    child.stdin.take().unwrap().write_all(&svg).unwrap();
-    let out = child.wait_with_output().unwrap();
+    let svg = std::fs::read(root().join("crates/graspfn/tests/data/flint.svg")).unwrap();
+    let out = run_in(&root(), &["analyze", "-"], Some(&svg));
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(

@@ -2,33 +2,14 @@
 //! written, exit status 0 even without a plan, 2 with the library's message for bad
 //! input or usage, never a panic.
 
+mod common;
+
+use common::graspfn;
 use graspfn::report::FILES;
-use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::Output;
 
 const DISC: &str = r#"{"boundary":[{"type":"circular_arc","center":[0,0],"radius":1,"start_deg":0,"end_deg":360}]}"#;
-
-fn graspfn(args: &[&str], stdin: Option<&str>) -> Output {
-    let mut cmd = Command::new(env!("CARGO_BIN_EXE_graspfn"));
-    cmd.args(args)
-        .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped());
-    let mut child = cmd.spawn().expect("graspfn runs");
-    if let Some(s) = stdin {
-        child
-            .stdin
-            .take()
-            .expect("stdin")
-            .write_all(s.as_bytes())
-            .expect("write stdin");
-    } else {
-        drop(child.stdin.take());
-    }
-    child.wait_with_output().expect("graspfn finishes")
-}
 
 fn temp_dir(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("graspfn-report-cli-{name}-{}", std::process::id()));
