@@ -116,12 +116,7 @@ impl RationalBezier {
             d * (b[1][1] - b[0][1]),
             d * (b[1][2] - b[0][2]),
         ];
-        let h = [
-            s * b[0][0] + t * b[1][0],
-            s * b[0][1] + t * b[1][1],
-            s * b[0][2] + t * b[1][2],
-        ];
-        (h, h1)
+        (lerp3(b[0], b[1], s, t), h1)
     }
 
     /// The point and the (unnormalised) tangent direction `N(t) = P'(t)·W(t)²`.
@@ -181,15 +176,11 @@ impl RationalBezier {
     /// The bounding box of the projected control points: it holds the curve when all
     /// weights are positive.
     pub fn control_box(&self) -> Rect {
-        let mut lo = Point::new(f64::INFINITY, f64::INFINITY);
-        let mut hi = Point::new(f64::NEG_INFINITY, f64::NEG_INFINITY);
-        for c in &self.ctrl {
-            let (x, y) = (c[0] / c[2], c[1] / c[2]);
-            lo.x = lo.x.min(x);
-            lo.y = lo.y.min(y);
-            hi.x = hi.x.max(x);
-            hi.y = hi.y.max(y);
-        }
+        let (lo, hi) = crate::geom::bounding_box(
+            self.ctrl
+                .iter()
+                .map(|c| Point::new(c[0] / c[2], c[1] / c[2])),
+        );
         let e = 4.0 * f64::EPSILON * lo.x.abs().max(lo.y.abs()).max(hi.x.abs()).max(hi.y.abs());
         Rect { lo, hi }.inflate(e)
     }

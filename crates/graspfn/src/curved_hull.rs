@@ -21,7 +21,9 @@
 use crate::curve::Rect;
 use crate::geom::{angle_of, dir_deriv, lift_into, orient, Point, Vec2, TURN};
 use crate::hull::{unwrap_next, Edge, Hull};
-use crate::pair::{drop_slivers, pair_runs, push_run, quick_sign, Relation, Run, Span, Support};
+use crate::pair::{
+    drop_slivers, pair_runs, push_run, quick_sign, run_end, Relation, Run, Span, Support,
+};
 use crate::piece::{Bend, ConvexArc, Piece};
 use crate::tolerance::Tolerance;
 use std::f64::consts::FRAC_PI_2;
@@ -317,11 +319,7 @@ fn merge(a: &Chain, b: &Chain, tol: &Tolerance) -> Chain {
         let (c, fs) = if m[i].sign > 0 { (a, &fa) } else { (b, &fb) };
         let (oc, ofs) = if m[i].sign > 0 { (b, &fb) } else { (a, &fa) };
         let lo = m[i].start;
-        let hi = if i + 1 < k {
-            m[i + 1].start
-        } else {
-            m[0].start + TURN
-        };
+        let hi = run_end(&m, i, TURN);
         emit_range(c, fs, lo, hi, tol, &mut edges);
         let (p, _) = support_ends(c, fs, hi, tol.angle);
         let (_, q) = support_ends(oc, ofs, hi, tol.angle);

@@ -27,9 +27,14 @@
 use crate::antipodal::{central_pieces, for_each_antipodal_piece, Opposite, Piece};
 use crate::curve::Rect;
 use crate::feature::Feature;
-use crate::geom::{dir, dir_deriv, jaw_of_normal, wrap, Point, Vec2, HALF_TURN, TURN};
+use crate::geom::{
+    angle_close, cyclic_symmetry, dir, dir_deriv, jaw_of_normal, normal_of_jaw, wrap, Point, Vec2,
+    HALF_TURN, TURN,
+};
 use crate::hull::{Edge, Hull};
-use crate::pair::{drop_slivers, pair_runs, push_run, quick_sign, Relation, Span, Support};
+use crate::pair::{
+    drop_slivers, pair_runs, push_run, quick_sign, run_end, Relation, Span, Support,
+};
 use crate::tolerance::Tolerance;
 
 /// A local maximum or minimum.
@@ -177,13 +182,13 @@ pub fn radius_extrema(
 
 /// `d(θ)` by the support function.
 pub fn diameter_at(hull: &Hull, theta: f64) -> f64 {
-    let phi = theta + std::f64::consts::FRAC_PI_2;
+    let phi = normal_of_jaw(theta);
     hull.support_value(phi) + hull.support_value(phi + HALF_TURN)
 }
 
 /// `r(θ)` about `center` by the support function.
 pub fn radius_at(hull: &Hull, center: Point, theta: f64) -> f64 {
-    let phi = theta + std::f64::consts::FRAC_PI_2;
+    let phi = normal_of_jaw(theta);
     hull.support_value(phi) - center.to_vec2().dot(dir(phi))
 }
 
@@ -234,11 +239,7 @@ fn extrema_of(
                 contact: contact_at(hull, which, angle, tol),
             });
             if cur == 0 {
-                let end = if i + 1 < k {
-                    runs[i + 1].start
-                } else {
-                    runs[0].start + period
-                };
+                let end = run_end(&runs, i, period);
                 let from = wrap(runs[i].start, period);
                 let to = from + (end - runs[i].start);
                 ramps.push(Ramp {
@@ -414,7 +415,7 @@ fn touch_point(hull: &Hull, t: Touch) -> Option<Point> {
 }
 
 fn contact_at(hull: &Hull, which: Which, theta: f64, tol: &Tolerance) -> Contact {
-    let phi = theta + std::f64::consts::FRAC_PI_2;
+    let phi = normal_of_jaw(theta);
     let near = touch(hull, phi, tol);
     match which {
         Which::Radius(c) => {
@@ -521,36 +522,23 @@ fn symmetry_of(extrema: &[Extremum], ramps: &[Ramp], period: f64, tol: &Toleranc
     let vtol = tol
         .value
         .max(1e-12 * extrema.iter().map(|e| e.value.abs()).fold(0.0, f64::max));
-    for m in (2..=k).rev() {
-        if k % m != 0 {
-            continue;
-        }
-        let t = period / m as f64;
-        let shift = k / m;
-        let ok = (0..k).all(|i| {
+    cyclic_symmetry(k, period, |shift, t| {
+        (0..k).all(|i| {
             let a = &extrema[i];
             let b = &extrema[(i + shift) % k];
             a.kind == b.kind
                 && (a.value - b.value).abs() <= vtol
-                && angle_close(b.angle, a.angle + t, period)
-        });
-        if ok && ramps_repeat(ramps, t, period) {
-            return t;
-        }
-    }
-    period
-}
-
-fn angle_close(a: f64, b: f64, period: f64) -> bool {
-    let d = wrap(a - b, period);
-    d.min(period - d) <= SYMMETRY_ANGLE
+                && angle_close(b.angle, a.angle + t, period, SYMMETRY_ANGLE)
+        }) && ramps_repeat(ramps, t, period)
+    })
 }
 
 fn ramps_repeat(ramps: &[Ramp], t: f64, period: f64) -> bool {
     ramps.iter().all(|r| {
-        ramps
-            .iter()
-            .any(|s| angle_close(s.from, r.from + t, period) && angle_close(s.to, r.to + t, period))
+        ramps.iter().any(|s| {
+            angle_close(s.from, r.from + t, period, SYMMETRY_ANGLE)
+                && angle_close(s.to, r.to + t, period, SYMMETRY_ANGLE)
+        })
     })
 }
 

@@ -44,11 +44,6 @@ impl Hull {
         (self.breaks[f], self.breaks[f + 1])
     }
 
-    /// The first normal angle of the hull's unwrapped range `[breaks[0], breaks[0] + 2π)`.
-    pub fn first_normal(&self) -> f64 {
-        self.breaks[0]
-    }
-
     /// The feature whose normal range holds `phi` (any angle; lifted into the hull's
     /// range first). Where ranges meet, the later feature is returned.
     pub fn locate(&self, phi: f64) -> usize {
@@ -56,11 +51,6 @@ impl Hull {
         let last = self.feature_count() - 1;
         let f = self.breaks.partition_point(|&b| b <= phi);
         f.saturating_sub(1).min(last)
-    }
-
-    /// `phi` lifted into the normal range of feature `f` (or just above its start).
-    pub fn lift_to_feature(&self, phi: f64, f: usize) -> f64 {
-        crate::geom::lift_into(phi, self.breaks[f] - 0.5 * TURN, TURN)
     }
 
     /// The point of feature `f` that supports the hull in direction `phi`, for `phi`

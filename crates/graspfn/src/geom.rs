@@ -61,6 +61,26 @@ pub fn wrap_snap(x: f64, period: f64, eps: f64) -> f64 {
     }
 }
 
+/// Whether angles `a` and `b` are within `tol` of each other modulo `period`.
+#[inline]
+pub fn angle_close(a: f64, b: f64, period: f64, tol: f64) -> bool {
+    let d = wrap(a - b, period);
+    d.min(period - d) <= tol
+}
+
+/// The smallest symmetry `T = period / m` of a cyclic list of `k` features over one
+/// `period`: the largest `m` dividing `k` for which `repeats(k / m, T)` says that
+/// shifting the list by `k / m` places maps it onto itself turned by `T`; the period
+/// when none does.
+pub fn cyclic_symmetry(k: usize, period: f64, repeats: impl Fn(usize, f64) -> bool) -> f64 {
+    (2..=k)
+        .rev()
+        .filter(|m| k % m == 0)
+        .map(|m| (k / m, period / m as f64))
+        .find(|&(shift, t)| repeats(shift, t))
+        .map_or(period, |(_, t)| t)
+}
+
 /// `x` lifted by whole periods into `[lo, lo + period)`.
 #[inline]
 pub fn lift_into(x: f64, lo: f64, period: f64) -> f64 {
@@ -85,12 +105,6 @@ pub fn deg(x: f64) -> f64 {
     x.to_degrees()
 }
 
-/// Degrees to radians.
-#[inline]
-pub fn rad(x: f64) -> f64 {
-    x.to_radians()
-}
-
 /// The sign of the exact orientation determinant of `a, b, c`: positive when they turn
 /// counterclockwise, zero exactly when they are collinear (Shewchuk's adaptive predicate
 /// from the `robust` crate; floating point alone can flip this sign).
@@ -101,12 +115,6 @@ pub fn orient(a: Point, b: Point, c: Point) -> f64 {
         robust::Coord { x: b.x, y: b.y },
         robust::Coord { x: c.x, y: c.y },
     )
-}
-
-/// The counterclockwise turn from direction `a` to direction `b`, in `[0, 2π)`.
-#[inline]
-pub fn ccw_turn(a: f64, b: f64) -> f64 {
-    wrap(b - a, TAU)
 }
 
 /// Half a turn, re-exported for readability at call sites.

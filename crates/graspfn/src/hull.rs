@@ -133,21 +133,6 @@ impl Hull {
     }
 }
 
-/// Angles `raw[i] + 2πkᵢ` increasing, each within `[prev, prev + π]` of its
-/// predecessor: the unwrapped outward normals of a convex counterclockwise polygon. Each
-/// angle is its own `atan2`, not a running sum, so no error accumulates.
-pub fn unwrap_increasing(raw: &[f64]) -> Vec<f64> {
-    let mut out = Vec::with_capacity(raw.len());
-    let Some(&first) = raw.first() else {
-        return out;
-    };
-    out.push(first);
-    for i in 1..raw.len() {
-        out.push(unwrap_next(raw[i - 1], out[i - 1], raw[i]));
-    }
-    out
-}
-
 /// The next unwrapped angle: `raw + 2πk` a turn in `[0, π]` past `prev` (whose raw value
 /// was `prev_raw`). Turns of a convex chain lie in `[0, π]` (exactly π where a chain
 /// folds back on itself, as a lone segment does); a difference close to a whole turn is

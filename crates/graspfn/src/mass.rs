@@ -57,7 +57,7 @@ pub fn arc_moments(a: &Arc, o: Point) -> (f64, Vec2) {
         Arc::Segment { from, to } => return segment_moments(*from - o, *to - o),
         Arc::Bezier(b) => {
             let scale = b.scale();
-            let polynomial = b.weights().all(|w| w == b.ctrl[0][2]);
+            let polynomial = b.is_polynomial();
             let g = |t: f64| {
                 let (p, n) = b.point_tangent(t);
                 let w = b.homogeneous(t)[2];

@@ -48,19 +48,22 @@ pub fn push_run(out: &mut Vec<Run>, start: f64, sign: i8) {
     }
 }
 
+/// Where run `i` of a circular run list over one `period` ends: the next run's start,
+/// or, for the last run, the first run's start a period on.
+pub fn run_end(runs: &[Run], i: usize, period: f64) -> f64 {
+    match runs.get(i + 1) {
+        Some(r) => r.start,
+        None => runs[0].start + period,
+    }
+}
+
 /// The circular run list `runs` over one `period`, without the runs narrower than `eps`
 /// (see [`Tolerance::sliver`]): each such run is absorbed by the run before it, and
 /// neighbours of one sign are merged, around the circle too. Linear in the number of
 /// runs. If every run is a sliver, the widest is kept.
 pub fn drop_slivers(runs: &[Run], period: f64, eps: f64) -> Vec<Run> {
     let k = runs.len();
-    let width = |i: usize| {
-        if i + 1 < k {
-            runs[i + 1].start - runs[i].start
-        } else {
-            runs[0].start + period - runs[i].start
-        }
-    };
+    let width = |i: usize| run_end(runs, i, period) - runs[i].start;
     let mut out: Vec<Run> = Vec::with_capacity(k);
     for (i, r) in runs.iter().enumerate() {
         if width(i) > eps {

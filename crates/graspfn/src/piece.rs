@@ -238,15 +238,16 @@ impl Piece {
 /// of its weights.
 pub fn positive_weights(b: &RationalBezier) -> Result<Vec<(RationalBezier, f64, f64)>, String> {
     let mut b = b.normalized();
-    let w = Bernstein::new(b.weights().collect());
-    if w.c.iter().all(|&x| x < 0.0) {
+    // Negated homogeneous coordinates are the same curve: make W positive at the start
+    // (every later test is on W's sign pattern, which this only flips).
+    if b.ctrl[0][2] < 0.0 {
         for c in &mut b.ctrl {
             for v in c.iter_mut() {
                 *v = -*v;
             }
         }
-        return Ok(vec![(b, 0.0, 1.0)]);
     }
+    let w = Bernstein::new(b.weights().collect());
     if w.c.iter().all(|&x| x > 0.0) {
         return Ok(vec![(b, 0.0, 1.0)]);
     }
@@ -264,13 +265,6 @@ pub fn positive_weights(b: &RationalBezier) -> Result<Vec<(RationalBezier, f64, 
     }
     if w0.abs() <= eps || w1.abs() <= eps || (w0 > 0.0) != (w1 > 0.0) {
         return Err("the denominator (weight function) vanishes at an end".into());
-    }
-    if w0 < 0.0 {
-        for c in &mut b.ctrl {
-            for v in c.iter_mut() {
-                *v = -*v;
-            }
-        }
     }
     // W > 0 on [0, 1]: subdivision makes every Bernstein coefficient positive.
     let mut out = Vec::new();
@@ -480,7 +474,6 @@ pub fn pieces_of_loop(l: &Loop, prefix: &str) -> Result<Vec<Piece>, PartError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::part::{LoopInput, Part};
 
     #[test]
     fn an_s_curve_is_cut_at_its_inflection() {
@@ -522,12 +515,9 @@ mod tests {
     fn pieces_of_a_circle_remember_it() {
         let part = crate::read::json::parse_part(
             r#"{"boundary": [{"type": "circular_arc", "center": [1, 2], "radius": 3, "start_deg": 0, "end_deg": 360}]}"#,
-        );
-        // Curved parts are accepted once the curved pipeline is in.
-        if let Ok(part) = part {
-            let ps = pieces_of_loop(&part.outline, "boundary").unwrap();
-            assert_eq!(ps.len(), 4);
-        }
-        let _ = Part::new("x", None, LoopInput::Polygon(vec![]), vec![], None);
+        )
+        .expect("a circle is a part");
+        let ps = pieces_of_loop(&part.outline, "boundary").unwrap();
+        assert_eq!(ps.len(), 4);
     }
 }

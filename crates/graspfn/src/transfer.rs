@@ -24,7 +24,8 @@
 //! lifted composition follows the part's real rotation and the wrapped one does not.
 
 use crate::extrema::{Extrema, Run};
-use crate::geom::{lift_into, wrap};
+use crate::geom::{angle_close, cyclic_symmetry, lift_into, wrap};
+use crate::pair::run_end;
 
 /// A step or a ramp.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -172,11 +173,6 @@ impl Transfer {
         self.pieces[i].value_at(xl) + off
     }
 
-    /// `F(x)` normalised into `[0, period)`.
-    pub fn eval_wrapped(&self, x: f64) -> f64 {
-        wrap(self.eval(x), self.period)
-    }
-
     /// Appends this function's pieces restricted to `[a, b)` (lifted, `b − a ≤ period`).
     fn restrict(&self, a: f64, b: f64, out: &mut Vec<TransferPiece>) {
         let (mut i, mut off) = self.locate(a);
@@ -281,11 +277,7 @@ pub fn pieces_of_runs(runs: &[Run], period: f64) -> Vec<TransferPiece> {
     let mut out = Vec::with_capacity(k);
     for i in 0..k {
         let from = runs[i].start;
-        let to = if i + 1 < k {
-            runs[i + 1].start
-        } else {
-            runs[0].start + period
-        };
+        let to = run_end(runs, i, period);
         let kind = match runs[i].sign {
             0 => PieceKind::Ramp,
             s if s < 0 => PieceKind::Step { to },
@@ -365,17 +357,9 @@ fn symmetry_of(pieces: &[TransferPiece], period: f64) -> f64 {
     if k == 0 || pieces.iter().all(|p| matches!(p.kind, PieceKind::Ramp)) {
         return period;
     }
-    let close = |a: f64, b: f64| {
-        let d = wrap(a - b, period);
-        d.min(period - d) <= PIECE_ANGLE
-    };
-    for m in (2..=k).rev() {
-        if k % m != 0 {
-            continue;
-        }
-        let t = period / m as f64;
-        let shift = k / m;
-        let ok = (0..k).all(|i| {
+    let close = |a: f64, b: f64| angle_close(a, b, period, PIECE_ANGLE);
+    cyclic_symmetry(k, period, |shift, t| {
+        (0..k).all(|i| {
             let a = &pieces[i];
             let b = &pieces[(i + shift) % k];
             close(b.from, a.from + t)
@@ -385,12 +369,8 @@ fn symmetry_of(pieces: &[TransferPiece], period: f64) -> f64 {
                     (PieceKind::Step { to: x }, PieceKind::Step { to: y }) => close(y, x + t),
                     _ => false,
                 }
-        });
-        if ok {
-            return t;
-        }
-    }
-    period
+        })
+    })
 }
 
 #[cfg(test)]
