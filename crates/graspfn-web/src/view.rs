@@ -24,8 +24,9 @@ use graspfn::geom::deg;
 use graspfn::read::Loaded;
 use graspfn::report::json::{analysis_report, plan_report, AnalysisReport, PlanReport};
 use graspfn::report::plot::{loop_points, simplify_closed};
-use graspfn::report::{build_report, ReportOptions};
-use graspfn::{Analysis, Plan, PlanKind, Transfer};
+use graspfn::report::trace::trace;
+use graspfn::report::{build_pictures, ReportOptions};
+use graspfn::{Analysis, Plan, PlanKind};
 use serde::Serialize;
 
 /// The animation's initial world rotations when none are asked for (the paper's four,
@@ -164,16 +165,10 @@ fn motion(an: &Analysis, a: f64, b: f64) -> Vec<[f64; 3]> {
 
 /// The steps of one part through a plan, from `start` (radians).
 pub fn anim_trace(an: &Analysis, kind: PlanKind, plan: &Plan, start: f64) -> Vec<AnimStep> {
-    let f: &Transfer = match kind {
-        PlanKind::Squeeze => &an.squeeze,
-        PlanKind::PushGrasp => &an.push_grasp,
-    };
-    let mut phi = start;
-    plan.actions
-        .iter()
-        .map(|&alpha| {
-            let theta = alpha - phi;
-            let after = f.eval(theta);
+    trace(an.transfer(kind), &plan.actions, start)
+        .into_iter()
+        .map(|s| {
+            let (theta, after) = (s.theta_before, s.theta_after);
             let (push_deg, push, squeeze) = match kind {
                 PlanKind::Squeeze => (None, vec![], motion(an, theta, after)),
                 PlanKind::PushGrasp => {
@@ -181,18 +176,16 @@ pub fn anim_trace(an: &Analysis, kind: PlanKind, plan: &Plan, start: f64) -> Vec
                     (Some(deg(p)), motion(an, theta, p), motion(an, p, after))
                 }
             };
-            let step = AnimStep {
-                alpha_deg: deg(alpha),
-                phi_before_deg: deg(phi),
+            AnimStep {
+                alpha_deg: deg(s.action),
+                phi_before_deg: deg(s.phi_before),
                 theta_deg: deg(theta),
                 push_deg,
                 theta_after_deg: deg(after),
-                phi_after_deg: deg(alpha - after),
+                phi_after_deg: deg(s.phi_after),
                 push,
                 squeeze,
-            };
-            phi = alpha - after;
-            step
+            }
         })
         .collect()
 }
@@ -275,7 +268,7 @@ pub fn view(loaded: &Loaded, an: &Analysis, starts: Option<&[f64]>) -> View {
     if let Some(s) = starts {
         opts.starts_deg = s.to_vec();
     }
-    let report = build_report(&loaded.part, an, &opts);
+    let report = build_pictures(&loaded.part, an, &opts);
     let anim_starts: Vec<f64> = starts
         .map(<[f64]>::to_vec)
         .unwrap_or(DEFAULT_STARTS.to_vec());
@@ -299,12 +292,8 @@ pub fn view(loaded: &Loaded, an: &Analysis, starts: Option<&[f64]>) -> View {
         geometry: geometry(loaded, an),
         pictures: report
             .files
-            .iter()
-            .filter(|(n, _)| n.ends_with(".svg"))
-            .map(|(n, s)| Picture {
-                name: n.clone(),
-                svg: s.clone(),
-            })
+            .into_iter()
+            .map(|(name, svg)| Picture { name, svg })
             .collect(),
     }
 }

@@ -537,10 +537,7 @@ async fn the_animation_follows_the_exact_transfer_functions() {
                 assert!(v["animation"][key].is_null());
                 continue;
             };
-            let f = match kind {
-                PlanKind::Squeeze => &a.squeeze,
-                PlanKind::PushGrasp => &a.push_grasp,
-            };
+            let f = a.transfer(kind);
             let anim = &v["animation"][key];
             let starts = anim["starts_deg"].as_array().unwrap();
             assert_eq!(starts.len(), 9);

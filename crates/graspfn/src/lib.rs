@@ -153,12 +153,18 @@ fn strictly_inside(hull: &Hull, p: Point, tol: &Tolerance) -> bool {
 }
 
 impl Analysis {
+    /// The transfer function that plans of `kind` are made of: the squeeze or the
+    /// push-grasp function.
+    pub fn transfer(&self, kind: PlanKind) -> &Transfer {
+        match kind {
+            PlanKind::Squeeze => &self.squeeze,
+            PlanKind::PushGrasp => &self.push_grasp,
+        }
+    }
+
     /// The optimal squeeze or push-grasp plan.
     pub fn plan(&self, kind: PlanKind) -> Result<Plan, NoPlan> {
-        match kind {
-            PlanKind::Squeeze => plan::plan(&self.squeeze),
-            PlanKind::PushGrasp => plan::plan(&self.push_grasp),
-        }
+        plan::plan(self.transfer(kind))
     }
 
     /// `d(θ)` (θ in radians).

@@ -83,6 +83,20 @@ pub const FILES: [&str; 9] = [
 /// Every picture and the page, in memory. A part without a plan gets its report, with
 /// "no plan" panels where the plans would be.
 pub fn build_report(part: &Part, a: &Analysis, opts: &ReportOptions) -> Report {
+    let mut r = build_pictures(part, a, opts);
+    let page = html::index_html(
+        a,
+        &r.squeeze,
+        &r.push_grasp,
+        &html::Pictures { files: &r.files },
+    );
+    r.files.push(("index.html".into(), page));
+    r
+}
+
+/// The SVG pictures of [`build_report`] and the plans, without the page (for a caller
+/// that lays them out itself, as `graspfn serve` does).
+pub fn build_pictures(part: &Part, a: &Analysis, opts: &ReportOptions) -> Report {
     let squeeze = a.plan(PlanKind::Squeeze);
     let push_grasp = a.plan(PlanKind::PushGrasp);
     let starts = if opts.starts_deg.is_empty() {
@@ -90,7 +104,7 @@ pub fn build_report(part: &Part, a: &Analysis, opts: &ReportOptions) -> Report {
     } else {
         opts.starts_deg.clone()
     };
-    let mut files: Vec<(String, String)> = vec![
+    let files: Vec<(String, String)> = vec![
         ("part.svg".into(), svg::part_svg(part, a)),
         (
             "diameter.svg".into(),
@@ -121,8 +135,6 @@ pub fn build_report(part: &Part, a: &Analysis, opts: &ReportOptions) -> Report {
             svg::plan_svg(part, a, PlanKind::PushGrasp, &push_grasp, &starts),
         ),
     ];
-    let page = html::index_html(a, &squeeze, &push_grasp, &html::Pictures { files: &files });
-    files.push(("index.html".into(), page));
     Report {
         files,
         squeeze,

@@ -1565,16 +1565,16 @@ pub fn plan_svg(
     plan: &Result<Plan, NoPlan>,
     starts_deg: &[f64],
 ) -> String {
-    let (name, fname, tkind) = match kind {
-        PlanKind::Squeeze => ("Squeeze plan", "squeeze", TransferKind::Squeeze),
-        PlanKind::PushGrasp => ("Push-grasp plan", "push-grasp", TransferKind::PushGrasp),
+    let (name, fname) = match kind {
+        PlanKind::Squeeze => ("Squeeze plan", "squeeze"),
+        PlanKind::PushGrasp => ("Push-grasp plan", "push-grasp"),
     };
     let title = format!("{name} for {}", a.name);
     let p = match plan {
         Ok(p) => p,
         Err(e) => return no_plan_svg(a, &title, fname, &e.reason),
     };
-    let f = transfer_of(a, tkind);
+    let f = a.transfer(kind);
     let pd = deg(f.period).round();
     let starts: Vec<f64> = starts_deg.iter().map(|d| d.to_radians()).collect();
     let traces = plan_traces(f, p, &starts);
