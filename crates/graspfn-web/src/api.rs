@@ -219,17 +219,9 @@ fn parse_params(
         match (k.as_str(), route) {
             ("format", _) => {
                 format_given = true;
-                p.format = Some(match v.to_ascii_lowercase().as_str() {
-                    "json" => Format::Json,
-                    "svg" => Format::Svg,
-                    "dxf" => Format::Dxf,
-                    _ => {
-                        return Err(ApiError::bad(
-                            "format",
-                            format!("'{v}' is not json, svg or dxf"),
-                        ))
-                    }
-                });
+                p.format = Some(Format::of_name(v).ok_or_else(|| {
+                    ApiError::bad("format", format!("'{v}' is not json, svg or dxf"))
+                })?);
             }
             ("name", _) => {
                 let path = Path::new(v.as_str());
@@ -238,17 +230,10 @@ fn parse_params(
                         p.stem = stem.to_string();
                     }
                 }
-                name_format = match path
+                name_format = path
                     .extension()
                     .and_then(|e| e.to_str())
-                    .map(str::to_ascii_lowercase)
-                    .as_deref()
-                {
-                    Some("json") => Some(Format::Json),
-                    Some("svg") => Some(Format::Svg),
-                    Some("dxf") => Some(Format::Dxf),
-                    _ => None,
-                };
+                    .and_then(Format::of_name);
             }
             ("element", _) => p.read.element = Some(v.clone()),
             ("layer", _) => p.read.layer = Some(v.clone()),

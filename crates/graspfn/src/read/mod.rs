@@ -43,14 +43,21 @@ impl Format {
         if path == "-" {
             return Format::Json;
         }
-        let ext = Path::new(path)
+        Path::new(path)
             .extension()
             .and_then(|e| e.to_str())
-            .map(str::to_ascii_lowercase);
-        match ext.as_deref() {
-            Some("svg") => Format::Svg,
-            Some("dxf") => Format::Dxf,
-            _ => Format::Json,
+            .and_then(Format::of_name)
+            .unwrap_or(Format::Json)
+    }
+
+    /// The format named `json`, `svg` or `dxf` (any case): a file extension, or the
+    /// API's `format` parameter.
+    pub fn of_name(name: &str) -> Option<Format> {
+        match name.to_ascii_lowercase().as_str() {
+            "json" => Some(Format::Json),
+            "svg" => Some(Format::Svg),
+            "dxf" => Some(Format::Dxf),
+            _ => None,
         }
     }
 
