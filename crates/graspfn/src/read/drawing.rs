@@ -267,17 +267,38 @@ pub struct Assembly {
 }
 
 fn list(names: &[&str]) -> String {
-    const MAX: usize = 10;
+    list_at_most(names, 10, ", ")
+}
+
+/// The first `max` of `names` joined by `sep`, and how many more there are.
+pub fn list_at_most(names: &[&str], max: usize, sep: &str) -> String {
     let mut s = names
         .iter()
-        .take(MAX)
+        .take(max)
         .copied()
         .collect::<Vec<_>>()
-        .join(", ");
-    if names.len() > MAX {
-        s.push_str(&format!(" and {} more", names.len() - MAX));
+        .join(sep);
+    if names.len() > max {
+        s.push_str(&format!(" and {} more", names.len() - max));
     }
     s
+}
+
+/// Whether a chain of curves closes: its ends meet within the join tolerance of its
+/// size.
+pub fn closes(curves: &[Curve]) -> bool {
+    closes_at(
+        curves,
+        curves[0].arc.start(),
+        curves[curves.len() - 1].arc.end(),
+    )
+}
+
+/// Whether a chain of curves from `s` to `e` closes (see [`closes`]).
+pub fn closes_at(curves: &[Curve], s: Point, e: Point) -> bool {
+    let pts: Vec<Point> = curves.iter().flat_map(|c| c.arc.sample(4)).collect();
+    let (lo, hi) = bounding_box(pts);
+    (s - e).hypot() <= crate::tolerance::JOIN_REL * (hi - lo).hypot()
 }
 
 /// Chooses the part among closed outlines: the one of largest area among `candidates`

@@ -22,7 +22,7 @@ use crate::arc::{Arc, CircularArc, RationalBezier, MAX_DEGREE};
 use crate::error::PartError;
 use crate::geom::{bounding_box, Point, Vec2};
 use crate::part::ARC_LIMIT;
-use crate::read::drawing::{self, is_degenerate, transform_arc, Curve, Ellipse, Outline};
+use crate::read::drawing::{self, closes, is_degenerate, transform_arc, Curve, Ellipse, Outline};
 use crate::read::{nurbs, Loaded, ReadOptions};
 use crate::tolerance::JOIN_REL;
 use dxf::entities::{Entity, EntityType};
@@ -276,14 +276,6 @@ fn push(curves: &mut Vec<Curve>, arc: Arc, m: Affine, place: &str) {
             });
         }
     }
-}
-
-fn closes(curves: &[Curve]) -> bool {
-    let pts: Vec<Point> = curves.iter().flat_map(|c| c.arc.sample(4)).collect();
-    let (lo, hi) = bounding_box(pts);
-    let s = curves[0].arc.start();
-    let e = curves[curves.len() - 1].arc.end();
-    (s - e).hypot() <= JOIN_REL * (hi - lo).hypot()
 }
 
 /// A polyline's pieces from `(point, bulge)` vertices.

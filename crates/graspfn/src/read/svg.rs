@@ -165,34 +165,21 @@ pub fn parse(bytes: &[u8], default_name: &str, opts: &ReadOptions) -> Result<Loa
             Some(c)
         }
     };
+    let open: Vec<&str> = found.open.iter().map(String::as_str).collect();
     if found.outlines.is_empty() {
         let mut msg = "the drawing has no closed outline".to_string();
         if !found.open.is_empty() {
-            let n = found.open.len();
-            let shown: Vec<&str> = found.open.iter().take(5).map(String::as_str).collect();
             msg.push_str(&format!(
-                " (open, so not an outline: {}{})",
-                shown.join("; "),
-                if n > 5 {
-                    format!(" and {} more", n - 5)
-                } else {
-                    String::new()
-                }
+                " (open, so not an outline: {})",
+                drawing::list_at_most(&open, 5, "; ")
             ));
         }
         return Err(PartError::new("", msg));
     }
     if !found.open.is_empty() {
-        let n = found.open.len();
-        let shown: Vec<&str> = found.open.iter().take(5).map(String::as_str).collect();
         warnings.push(format!(
-            "open subpaths and lines bound nothing, so are not read: {}{}",
-            shown.join("; "),
-            if n > 5 {
-                format!(" and {} more", n - 5)
-            } else {
-                String::new()
-            }
+            "open subpaths and lines bound nothing, so are not read: {}",
+            drawing::list_at_most(&open, 5, "; ")
         ));
     }
     let asm = drawing::assemble(found.outlines, candidates.as_deref(), "--element ID")?;
@@ -495,12 +482,7 @@ fn add_subpaths(
         if curves.is_empty() {
             continue;
         }
-        let closed = sub.closed || {
-            let (s, e) = (m * sub.start, m * sub.end);
-            let pts: Vec<Point> = curves.iter().flat_map(|c| c.arc.sample(4)).collect();
-            let (lo, hi) = crate::geom::bounding_box(pts);
-            (s - e).hypot() <= crate::tolerance::JOIN_REL * (hi - lo).hypot()
-        };
+        let closed = sub.closed || drawing::closes_at(&curves, m * sub.start, m * sub.end);
         if closed {
             found.outlines.push(Outline::new(sub_name, curves));
             found.sources.push(node.id());
