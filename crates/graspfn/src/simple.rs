@@ -26,7 +26,7 @@ pub struct Crossing {
 }
 
 /// Maximum chunk length of the sweep status.
-pub const CHUNK: usize = 128;
+const CHUNK: usize = 128;
 
 /// The segments of several closed polygons, numbered globally.
 struct Segments<'a> {
@@ -219,7 +219,7 @@ fn folds_back(a: Point, b: Point, c: Point) -> bool {
 }
 
 /// Do the closed segments `ab` and `cd` have a point in common? Exact.
-pub fn segments_meet(a: Point, b: Point, c: Point, d: Point) -> bool {
+fn segments_meet(a: Point, b: Point, c: Point, d: Point) -> bool {
     let o1 = orient(a, b, c);
     let o2 = orient(a, b, d);
     let o3 = orient(c, d, a);

@@ -12,7 +12,7 @@ use std::f64::consts::{FRAC_PI_2, TAU};
 
 /// Relative tolerance under which an ellipse is a circle (its conjugate semi-axes equal
 /// and perpendicular): a circle is kept as a circular arc, exactly.
-pub const CIRCLE_REL: f64 = 1e-12;
+const CIRCLE_REL: f64 = 1e-12;
 
 /// An elliptical arc `P(t) = c + u·cos t + v·sin t` for `t` from `t0` by `dt` (`u`, `v`
 /// conjugate semi-axes; `dt` signed).
@@ -65,7 +65,7 @@ impl Ellipse {
     }
 
     /// Whether it is a circle.
-    pub fn is_circle(&self) -> bool {
+    fn is_circle(&self) -> bool {
         let (uu, vv, uv) = (self.u.hypot2(), self.v.hypot2(), self.u.dot(self.v));
         uu > 0.0 && (uu - vv).abs() <= CIRCLE_REL * uu && uv.abs() <= CIRCLE_REL * uu
     }
@@ -115,7 +115,7 @@ impl Ellipse {
 }
 
 /// A circular arc as an ellipse.
-pub fn circle_as_ellipse(c: &CircularArc) -> Ellipse {
+fn circle_as_ellipse(c: &CircularArc) -> Ellipse {
     Ellipse {
         c: c.center,
         u: c.radius * dir(c.start),
@@ -216,11 +216,6 @@ impl Outline {
             area,
             bbox,
         }
-    }
-
-    /// Its area, roughly (from a polygon through points of it).
-    pub fn area(&self) -> f64 {
-        self.area
     }
 
     /// Where `other` lies relative to this outline, judged on up to 64 of its points.

@@ -13,7 +13,7 @@ use crate::read::PartInput;
 use serde_json::{Map, Value};
 
 /// Parses a part file's text; `default_name` names a part whose file gives no name.
-pub fn parse_part_bytes(bytes: &[u8], default_name: &str) -> Result<Part, PartError> {
+fn parse_part_bytes(bytes: &[u8], default_name: &str) -> Result<Part, PartError> {
     input_from_bytes(bytes, default_name)?.build()
 }
 
@@ -73,7 +73,7 @@ pub fn part_from_value(value: &Value, default_name: &str) -> Result<Part, PartEr
 }
 
 /// A part not yet validated from an already parsed JSON value.
-pub fn input_from_value(value: &Value, default_name: &str) -> Result<PartInput, PartError> {
+fn input_from_value(value: &Value, default_name: &str) -> Result<PartInput, PartError> {
     let obj = value.as_object().ok_or_else(|| {
         PartError::new(
             "",

@@ -18,7 +18,7 @@ fn lerp(a: H, b: H, t: f64) -> H {
 /// Checks a NURBS curve of degree `p`: enough control points, `len + p + 1` knots, all
 /// finite, non-decreasing, a domain `[u_p, u_{n+1}]` of positive length, and no interior
 /// knot of multiplicity above `p` (the curve would break there).
-pub fn check(p: usize, knots: &[f64], n_ctrl: usize) -> Result<(), String> {
+fn check(p: usize, knots: &[f64], n_ctrl: usize) -> Result<(), String> {
     if p == 0 {
         return Err("degree 0 (a spline must have degree 1 or more)".into());
     }

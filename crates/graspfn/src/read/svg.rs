@@ -340,7 +340,7 @@ fn short(s: &str) -> String {
 }
 
 /// How errors and warnings name an element: `path#outline`, or `path at line 12`.
-pub fn name_of(doc: &Document, n: Node) -> String {
+fn name_of(doc: &Document, n: Node) -> String {
     let tag = n.tag_name().name();
     match n.attribute("id") {
         Some(id) if !id.is_empty() => format!("{tag}#{id}"),

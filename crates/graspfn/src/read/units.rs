@@ -58,7 +58,7 @@ const UNITS: &[(&[&str], f64)] = &[
 ];
 
 /// A unit that graspfn knows: its reported name and its length in millimetres.
-pub fn lookup(name: &str) -> Option<(&'static str, f64)> {
+fn lookup(name: &str) -> Option<(&'static str, f64)> {
     let n = name.trim().to_lowercase();
     UNITS
         .iter()
