@@ -22,9 +22,9 @@
 //! verified ([`crate::verify`]) and its margin, the error each action may make, measured.
 
 use crate::error::NoPlan;
-use crate::geom::wrap_snap;
+use crate::geom::{angle_close, wrap_snap};
 use crate::transfer::{Breakpoint, Transfer, TransferKind};
-use crate::verify::{margin, verify, VERIFY_TOL};
+use crate::verify::{margin, verify, FINAL_TOL, VERIFY_TOL};
 
 /// Images must be narrower than their target interval by at least this (radians).
 pub const STRICT: f64 = 1e-9;
@@ -174,9 +174,12 @@ pub fn plan(f: &Transfer) -> Result<Plan, NoPlan> {
         .iter()
         .map(|s| wrap_snap(s.action, f.period, 1e-12))
         .collect();
-    let verified = verify(f, &actions, VERIFY_TOL, 0.0).is_ok();
-    let margin = margin(f, &actions);
     let final_angle = wrap_snap(image.0, t, 1e-9);
+    // Verified: every orientation, propagated as intervals, ends at the final angle that
+    // the plan states.
+    let verified = verify(f, &actions, VERIFY_TOL, 0.0)
+        .is_ok_and(|fin| angle_close(fin, final_angle, t, FINAL_TOL));
+    let margin = margin(f, &actions);
     Ok(Plan {
         kind,
         final_angle,
