@@ -25,7 +25,6 @@
   // ---------------------------------------------------------------- state
   const state = {
     current: null, // {body, name, params, drawn}
-    view: null,
     anims: [],
     seq: 0,
   };
@@ -300,7 +299,6 @@
 
   // ---------------------------------------------------------------- results
   function show(v) {
-    state.view = v;
     const a = v.analysis;
     const u = a.units ? ' ' + a.units : '';
     $('part-name').textContent = v.name;
@@ -490,8 +488,7 @@
       const rows = Math.max(1, Math.ceil(n / cols));
       this.cell = Math.min(240, Math.floor(width / cols));
       this.cols = cols;
-      const head = 0;
-      const cssW = this.cell * cols, cssH = head + rows * (this.cell + 34);
+      const cssW = this.cell * cols, cssH = rows * (this.cell + 34);
       const dpr = window.devicePixelRatio || 1;
       this.canvas.style.width = cssW + 'px';
       this.canvas.style.height = (n ? cssH : 120) + 'px';
@@ -538,7 +535,6 @@
       const st = tr[i];
       const far = 1.22 * this.rmax;
       const ease = (x) => x * x * (3 - 2 * x);
-      const at = (samples, v) => sampleAt(samples, v);
       const pg = a.kind === 'push-grasp';
       const first = pg ? st.push[0] : st.squeeze[0];
       const sqFirst = st.squeeze[0];
@@ -562,7 +558,7 @@
           ghost = st.phi_before_deg;
           break;
         case 'push': {
-          const s = at(st.push, u);
+          const s = sampleAt(st.push, u);
           theta = s[0]; plus = s[1]; minus = far;
           phi = st.alpha_deg - theta; ghost = st.phi_before_deg;
           break;
@@ -573,7 +569,7 @@
           ghost = st.phi_before_deg;
           break;
         case 'squeeze': {
-          const s = at(st.squeeze, u);
+          const s = sampleAt(st.squeeze, u);
           theta = s[0]; plus = s[1]; minus = s[2];
           phi = st.alpha_deg - theta; ghost = st.phi_before_deg;
           break;

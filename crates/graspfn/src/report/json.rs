@@ -229,7 +229,7 @@ pub fn transfer_report(t: &Transfer) -> TransferReport {
                         kind: "step",
                         from_deg: from,
                         to_deg: to,
-                        to_angle_deg: Some(deg(wrap_snap(v, t.period, STEP_SNAP))),
+                        to_angle_deg: Some(wrap_snap(deg(v), period, deg(STEP_SNAP))),
                     },
                     PieceKind::Ramp => PieceReport {
                         kind: "ramp",

@@ -824,6 +824,27 @@ impl Labels {
         [x0 - 1.0, p.1 - 0.8 * size, x0 + w + 1.0, p.1 + 0.25 * size]
     }
 
+    /// Places a 12 px label in `colour` at the best of `candidates` (see
+    /// [`Labels::place`]) and writes it; leaves it out where no candidate fits.
+    pub fn place_text(
+        &mut self,
+        svg: &mut Svg,
+        candidates: &[((f64, f64), Anchor)],
+        text: &str,
+        colour: &str,
+    ) {
+        if let Some((p, an)) = self.place(candidates, text, 12.0) {
+            svg.text(
+                p,
+                text,
+                &format!(
+                    "font-size=\"12\" fill=\"{colour}\" text-anchor=\"{}\"",
+                    an.name()
+                ),
+            );
+        }
+    }
+
     /// The first candidate where `text` fits without overlapping a placed label or a
     /// blocked line, which is then taken; failing that, the one that overlaps no label
     /// and crosses the fewest lines; `None` when every candidate overlaps a label or

@@ -225,18 +225,6 @@ fn jaw_plates(a: &Analysis, theta: f64, half_len: f64, thick: f64) -> [[Point; 4
     [plate(h1, thick), plate(h2, -thick)]
 }
 
-fn bbox_of(pts: impl IntoIterator<Item = Point>) -> (Point, Point) {
-    let mut lo = Point::new(f64::INFINITY, f64::INFINITY);
-    let mut hi = Point::new(f64::NEG_INFINITY, f64::NEG_INFINITY);
-    for p in pts {
-        lo.x = lo.x.min(p.x);
-        lo.y = lo.y.min(p.y);
-        hi.x = hi.x.max(p.x);
-        hi.y = hi.y.max(p.y);
-    }
-    (lo, hi)
-}
-
 /// A nice length for a scale bar of about `target` units.
 fn nice_length(target: f64) -> f64 {
     let (_, _, step) = nice_ticks(0.0, target, 1);
@@ -340,7 +328,7 @@ pub fn part_svg(part: &Part, a: &Analysis) -> String {
             pts.extend(plate);
         }
     }
-    let (mut lo, mut hi) = bbox_of(pts);
+    let (mut lo, mut hi) = crate::geom::bounding_box(pts);
     let pad = 0.07 * (hi - lo).hypot().max(1e-300);
     lo -= Vec2::new(pad, pad);
     hi += Vec2::new(pad, pad);
@@ -611,16 +599,7 @@ fn draw_diameter_marks(
                 cand.extend(around(m, perp, 8.0));
                 cand.extend(around(m, (-perp.0, -perp.1), 8.0));
             }
-            if let Some((p, an)) = labels.place(&cand, &text, 12.0) {
-                svg.text(
-                    p,
-                    &text,
-                    &format!(
-                        "font-size=\"12\" fill=\"{c}\" text-anchor=\"{}\"",
-                        an.name()
-                    ),
-                );
-            }
+            labels.place_text(svg, &cand, &text, c);
         }
         svg.close();
     }
@@ -752,16 +731,7 @@ fn draw_radius_marks(
         if label {
             let text = format!("{}° {}", ang(x.angle, 360.0), x.kind.name());
             let cand = end_candidates(q, cp, if plate.is_some() { 12.0 } else { 8.0 });
-            if let Some((p, an)) = labels.place(&cand, &text, 12.0) {
-                svg.text(
-                    p,
-                    &text,
-                    &format!(
-                        "font-size=\"12\" fill=\"{col}\" text-anchor=\"{}\"",
-                        an.name()
-                    ),
-                );
-            }
+            labels.place_text(svg, &cand, &text, col);
         }
         svg.close();
     }
@@ -987,17 +957,7 @@ pub fn function_svg(a: &Analysis, which: Function) -> String {
             ((mid, ax.top + 32.0), Anchor::Middle),
             ((mid, ax.bottom() - 10.0), Anchor::Middle),
         ];
-        if let Some((p, an)) = labels.place(&cand, &text, 12.0) {
-            svg.text(
-                p,
-                &text,
-                &format!(
-                    "font-size=\"12\" fill=\"{}\" text-anchor=\"{}\"",
-                    colour::RAMP,
-                    an.name()
-                ),
-            );
-        }
+        labels.place_text(&mut svg, &cand, &text, colour::RAMP);
     }
     if e.extrema.len() > MARK_LIMIT {
         dense_extrema(&mut svg, e, fname, &ax);
@@ -1062,16 +1022,7 @@ pub fn function_svg(a: &Analysis, which: Function) -> String {
                         Anchor::Middle,
                     ));
                 }
-                if let Some((q, an)) = labels.place(&cand, &text, 12.0) {
-                    svg.text(
-                        q,
-                        &text,
-                        &format!(
-                            "font-size=\"12\" fill=\"{c}\" text-anchor=\"{}\"",
-                            an.name()
-                        ),
-                    );
-                }
+                labels.place_text(&mut svg, &cand, &text, c);
             }
             svg.close();
         }
@@ -1462,16 +1413,7 @@ pub fn transfer_svg(
                         ((ax.px(deg(x0)) + 4.0, py - 8.0), Anchor::Start),
                         ((ax.px(deg(x1)) - 4.0, py - 8.0), Anchor::End),
                     ];
-                    if let Some((q, an)) = labels.place(&cand, &text, 12.0) {
-                        svg.text(
-                            q,
-                            &text,
-                            &format!(
-                                "font-size=\"12\" fill=\"{col}\" text-anchor=\"{}\"",
-                                an.name()
-                            ),
-                        );
-                    }
+                    labels.place_text(&mut svg, &cand, &text, col);
                 }
             }
             svg.close();

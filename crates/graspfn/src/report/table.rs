@@ -117,7 +117,7 @@ fn transfer_table(s: &mut String, title: &str, t: &Transfer) {
                 let _ = writeln!(
                     s,
                     "  step [{from:>7.2}°, {to:>7.2}°) → {:.2}°",
-                    deg(wrap_snap(v, t.period, STEP_SNAP))
+                    wrap_snap(deg(v), period, deg(STEP_SNAP))
                 );
             }
             PieceKind::Ramp => {
