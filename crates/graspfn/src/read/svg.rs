@@ -296,13 +296,8 @@ impl View {
 /// The length of an absolute unit in millimetres (a bare number is in px).
 fn absolute_mm(u: LengthUnit) -> Option<f64> {
     match u {
-        LengthUnit::None | LengthUnit::Px => Some(25.4 / 96.0),
-        LengthUnit::In => Some(25.4),
-        LengthUnit::Cm => Some(10.0),
-        LengthUnit::Mm => Some(1.0),
-        LengthUnit::Pt => Some(25.4 / 72.0),
-        LengthUnit::Pc => Some(25.4 / 6.0),
         LengthUnit::Em | LengthUnit::Ex | LengthUnit::Percent => None,
+        _ => Some(unit_name(u).1),
     }
 }
 
