@@ -446,32 +446,22 @@ fn contact_at(hull: &Hull, which: Which, theta: f64, tol: &Tolerance) -> Contact
             } else {
                 (a, fa, pa, arc_a)
             };
-            match (arc_a, arc_b) {
-                (false, false) => Contact {
-                    kind: ContactKind::VertexVertex,
-                    points: vec![a, b],
-                    features: vec![fa, fb],
-                    params: vec![pa, pb],
-                },
-                (true, true) => Contact {
-                    kind: ContactKind::ArcArc,
-                    points: vec![a, b],
-                    features: vec![fa, fb],
-                    params: vec![pa, pb],
-                },
-                // A vertex before an arc.
-                (false, true) => Contact {
-                    kind: ContactKind::VertexArc,
-                    points: vec![a, b],
-                    features: vec![fa, fb],
-                    params: vec![pa, pb],
-                },
-                (true, false) => Contact {
-                    kind: ContactKind::VertexArc,
-                    points: vec![b, a],
-                    features: vec![fb, fa],
-                    params: vec![pb, pa],
-                },
+            let kind = match (arc_a, arc_b) {
+                (false, false) => ContactKind::VertexVertex,
+                (true, true) => ContactKind::ArcArc,
+                _ => ContactKind::VertexArc,
+            };
+            // A vertex before an arc.
+            let (a, b) = if arc_a && !arc_b {
+                ((b, fb, pb), (a, fa, pa))
+            } else {
+                ((a, fa, pa), (b, fb, pb))
+            };
+            Contact {
+                kind,
+                points: vec![a.0, b.0],
+                features: vec![a.1, b.1],
+                params: vec![a.2, b.2],
             }
         }
     }
