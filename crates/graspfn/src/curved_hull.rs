@@ -19,8 +19,8 @@
 //! a convex curved part, is its own hull and costs one linear pass.
 
 use crate::curve::Rect;
-use crate::geom::{angle_of, dir_deriv, lift_into, orient, Point, Vec2, TURN};
-use crate::hull::{unwrap_next, Edge, Hull};
+use crate::geom::{dir_deriv, lift_into, orient, Point, Vec2, TURN};
+use crate::hull::{Edge, Hull, Normals};
 use crate::pair::{
     drop_slivers, pair_runs, push_run, quick_sign, run_end, Relation, Run, Span, Support,
 };
@@ -103,21 +103,12 @@ fn feats(c: &Chain) -> Vec<Feat> {
     }
     let n = c.edges.len();
     let mut out = Vec::with_capacity(2 * n);
-    let mut prev: Option<(f64, f64)> = None;
-    let mut next_angle = |t: Vec2| -> f64 {
-        let raw = angle_of(t) - FRAC_PI_2;
-        let a = match prev {
-            None => raw,
-            Some((pr, pa)) => unwrap_next(pr, pa, raw),
-        };
-        prev = Some((raw, a));
-        a
-    };
+    let mut normals = Normals::default();
     let mut ends = Vec::with_capacity(n);
     for e in &c.edges {
         let (t0, t1) = e.tangents();
-        let a0 = next_angle(t0);
-        let a1 = next_angle(t1);
+        let a0 = normals.next(t0);
+        let a1 = normals.next(t1);
         ends.push((a0, a1, t0, t1));
     }
     let first = ends[0].0;
@@ -574,17 +565,11 @@ fn hull_of_chain(c: &Chain) -> Hull {
     let vertices: Vec<Point> = c.edges.iter().map(HEdge::start).collect();
     let mut breaks = Vec::with_capacity(2 * edges.len() + 1);
     let mut tangents = Vec::with_capacity(2 * edges.len() + 1);
-    let mut prev: Option<(f64, f64)> = None;
+    let mut normals = Normals::default();
     for e in &c.edges {
         let (t0, t1) = e.tangents();
         for t in [t0, t1] {
-            let raw = angle_of(t) - FRAC_PI_2;
-            let a = match prev {
-                None => raw,
-                Some((pr, pa)) => unwrap_next(pr, pa, raw),
-            };
-            prev = Some((raw, a));
-            breaks.push(a);
+            breaks.push(normals.next(t));
             tangents.push(t);
         }
     }

@@ -71,15 +71,10 @@ impl Hull {
         let n = vertices.len();
         let mut breaks = Vec::with_capacity(2 * n + 1);
         let mut tangents = Vec::with_capacity(2 * n + 1);
-        let mut prev: Option<(f64, f64)> = None; // (raw angle, unwrapped angle)
+        let mut normals = Normals::default();
         for i in 0..n {
             let e = vertices[(i + 1) % n] - vertices[i];
-            let raw = angle_of(e) - FRAC_PI_2;
-            let a = match prev {
-                None => raw,
-                Some((praw, pa)) => unwrap_next(praw, pa, raw),
-            };
-            prev = Some((raw, a));
+            let a = normals.next(e);
             let t = e / e.hypot();
             breaks.push(a);
             breaks.push(a);
@@ -130,6 +125,27 @@ impl Hull {
             }
         }
         out
+    }
+}
+
+/// The outward normal angles of the successive tangent directions of a convex chain,
+/// unwrapped into one increasing sequence (each by [`unwrap_next`] from the one before).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Normals {
+    /// The last tangent's raw normal angle and its unwrapped value.
+    prev: Option<(f64, f64)>,
+}
+
+impl Normals {
+    /// The unwrapped outward normal angle of the next tangent direction `t`.
+    pub fn next(&mut self, t: Vec2) -> f64 {
+        let raw = angle_of(t) - FRAC_PI_2;
+        let a = match self.prev {
+            None => raw,
+            Some((pr, pa)) => unwrap_next(pr, pa, raw),
+        };
+        self.prev = Some((raw, a));
+        a
     }
 }
 
