@@ -231,10 +231,7 @@ pub fn geometry(loaded: &Loaded, an: &Analysis) -> Geometry {
         .map(|p| (p.x, p.y))
         .collect();
     let c = an.center_of_mass;
-    let r_max = hull_pts
-        .iter()
-        .map(|&(x, y)| (x - c.x).hypot(y - c.y))
-        .fold(0.0, f64::max);
+    let r_max = graspfn::report::svg::max_radius(an);
     Geometry {
         center_of_mass: [c.x, c.y],
         loops,

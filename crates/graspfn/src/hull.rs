@@ -114,12 +114,17 @@ impl Hull {
 
     /// The vertices as a closed polygon (curved edges sampled), for pictures and tests.
     pub fn outline_points(&self, per_arc: usize) -> Vec<Point> {
+        self.outline_points_by(|_| per_arc)
+    }
+
+    /// [`Hull::outline_points`] with `per_arc(arc)` samples on each curved edge.
+    pub fn outline_points_by(&self, per_arc: impl Fn(&ConvexArc) -> usize) -> Vec<Point> {
         let mut out = Vec::new();
         for (i, e) in self.edges.iter().enumerate() {
             match e {
                 Edge::Segment => out.push(self.vertices[i]),
                 Edge::Arc(a) => {
-                    let k = per_arc.max(1);
+                    let k = per_arc(a).max(1);
                     out.extend((0..k).map(|j| a.bez.point(j as f64 / k as f64)));
                 }
             }

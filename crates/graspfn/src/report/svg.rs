@@ -141,7 +141,7 @@ fn full(x: f64) -> String {
 
 /// The largest distance from the center of mass to a supporting line (the maximum of
 /// `r`), from the hull's vertices: the part turns inside this circle.
-fn max_radius(a: &Analysis) -> f64 {
+pub fn max_radius(a: &Analysis) -> f64 {
     let c = a.center_of_mass;
     let mut r = a
         .hull
@@ -166,24 +166,14 @@ fn part_loops(part: &Part, scale: f64) -> Vec<Vec<Point>> {
 
 /// The hull's outline, sampled for a picture at `scale` pixels per unit.
 fn hull_points(a: &Analysis, scale: f64) -> Vec<Point> {
-    let h = &a.hull;
-    let mut out = Vec::with_capacity(h.len());
-    for (i, e) in h.edges.iter().enumerate() {
-        match e {
-            Edge::Segment => out.push(h.vertices[i]),
-            Edge::Arc(arc) => {
-                let coarse: f64 = (0..16)
-                    .map(|k| {
-                        (arc.bez.point((k + 1) as f64 / 16.0) - arc.bez.point(k as f64 / 16.0))
-                            .hypot()
-                    })
-                    .sum();
-                let k = ((coarse * scale / 1.5).ceil() as usize).clamp(4, 2048);
-                out.extend((0..k).map(|j| arc.bez.point(j as f64 / k as f64)));
-            }
-        }
-    }
-    out
+    a.hull.outline_points_by(|arc| {
+        let coarse: f64 = (0..16)
+            .map(|k| {
+                (arc.bez.point((k + 1) as f64 / 16.0) - arc.bez.point(k as f64 / 16.0)).hypot()
+            })
+            .sum();
+        ((coarse * scale / 1.5).ceil() as usize).clamp(4, 2048)
+    })
 }
 
 /// The part's loops in the pixels of `to_px`, simplified to the picture's resolution.
