@@ -172,6 +172,31 @@ impl Places {
         (place.to_string(), Some(l))
     }
 
+    /// The file's name for the loop reference at the start of `rest` (`boundary arc N`,
+    /// `holes[k] arc N`, `holes[k]`, or a bare `arc N` of the loop `own`), and what
+    /// follows it.
+    fn rename_at<'s>(&self, rest: &'s str, own: Option<usize>) -> Option<(&str, &'s str)> {
+        let arc_of = |l: usize, r: &'s str| {
+            let (n, after) = digits(r)?;
+            Some((self.arc(l, n)?, after))
+        };
+        if let Some(x) = rest
+            .strip_prefix("boundary arc ")
+            .and_then(|r| arc_of(0, r))
+        {
+            return Some(x);
+        }
+        if let Some((k, r)) = strip_hole(rest) {
+            if let Some(x) = r.strip_prefix(" arc ").and_then(|r| arc_of(k + 1, r)) {
+                return Some(x);
+            }
+            if let Some(w) = self.whole(k + 1) {
+                return Some((w, r));
+            }
+        }
+        arc_of(own?, rest.strip_prefix("arc ")?)
+    }
+
     /// Replaces `boundary arc N`, `holes[k] arc N`, `holes[k]` and a bare `arc N` (of
     /// the loop `own`) in a message.
     fn rename_text(&self, s: &str, own: Option<usize>) -> String {
@@ -185,37 +210,10 @@ impl Places {
                     .next_back()
                     .is_some_and(|c| c.is_alphanumeric() || c == '_');
             if at_word {
-                if let Some(r) = rest.strip_prefix("boundary arc ") {
-                    if let Some((n, r2)) = digits(r) {
-                        if let Some(a) = self.arc(0, n) {
-                            out.push_str(a);
-                            i = s.len() - r2.len();
-                            continue;
-                        }
-                    }
-                }
-                if let Some((k, r)) = strip_hole(rest) {
-                    if let Some((n, r2)) = r.strip_prefix(" arc ").and_then(digits) {
-                        if let Some(a) = self.arc(k + 1, n) {
-                            out.push_str(a);
-                            i = s.len() - r2.len();
-                            continue;
-                        }
-                    }
-                    if let Some(w) = self.whole(k + 1) {
-                        out.push_str(w);
-                        i = s.len() - r.len();
-                        continue;
-                    }
-                }
-                if let (Some(l), Some(r)) = (own, rest.strip_prefix("arc ")) {
-                    if let Some((n, r2)) = digits(r) {
-                        if let Some(a) = self.arc(l, n) {
-                            out.push_str(a);
-                            i = s.len() - r2.len();
-                            continue;
-                        }
-                    }
+                if let Some((name, r)) = self.rename_at(rest, own) {
+                    out.push_str(name);
+                    i = s.len() - r.len();
+                    continue;
                 }
             }
             let c = rest.chars().next().unwrap_or(' ');
