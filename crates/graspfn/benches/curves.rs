@@ -10,10 +10,10 @@ mod common;
 
 use common::curves::{flower, flower_curve, hermite_loop};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use graspfn::arc::RationalBezier;
+use graspfn::curve::piece::{ConvexArc, ParamMap, Source};
+use graspfn::curve::RationalBezier;
 use graspfn::geom::{Point, Vec2};
 use graspfn::pair::{pair_runs, Relation, Span, Support};
-use graspfn::piece::{ConvexArc, ParamMap, Source};
 use graspfn::tolerance::Tolerance;
 use graspfn::{analyze, PlanKind};
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -60,7 +60,7 @@ fn scaling(c: &mut Criterion) {
 fn pairs(c: &mut Criterion) {
     let src = Source {
         arc: 0,
-        origin: graspfn::part::ArcOrigin {
+        origin: graspfn::curve::ArcOrigin {
             index: 0,
             reversed: false,
         },

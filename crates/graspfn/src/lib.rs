@@ -1,11 +1,29 @@
 //! graspfn: how to orient a flat part without sensors, with a parallel-jaw gripper.
 //!
 //! The pipeline follows Rao and Goldberg, "Computing grasp functions" (the seed paper),
-//! and Goldberg, "Orienting polygonal parts without sensors" (1993), stage by stage:
+//! and Goldberg, "Orienting polygonal parts without sensors" (1993), stage by stage. Each
+//! stage is a folder, and depends only on the stages above it in this drawing:
 //!
 //! ```text
-//! part ─→ hull ─→ antipodal feature pairs ─→ extrema of d and r ─→ transfer functions ─→ plan ─→ verification ─→ report
-//! part.rs  hull.rs   antipodal.rs              extrema.rs          transfer.rs            plan.rs  verify.rs        report/
+//!  geom, tolerance, error          the ground: points, angles, exact orientation, tolerances
+//!        │
+//!  curve/                          arcs, rational Bézier geometry, Bernstein roots, pieces    §2.2
+//!        │
+//!  part/  ◄── read/                the validated part, its simplicity, area, center of mass   §2.2
+//!        │
+//!  pair/                           the certified sign of a pair function: eqs. (1), (2)       §3.1
+//!        │
+//!  hull/                           the convex hull, its features, antipodal pairs             §2.2, §3.2
+//!        │
+//!  extrema/                        extrema and ramps of d and r, their contacts, symmetry     §3.1, App.
+//!        │
+//!  transfer/                       squeeze, push and push-grasp functions                     §2.3, App.
+//!        │
+//!  analysis                        the whole analysis of one part
+//!        │
+//!  plan/                           the shortest plan (Goldberg), its verification            §2.4
+//!        │
+//!  report/                         the JSON of the conventions, tables, pictures, the page
 //! ```
 //!
 //! ```
@@ -20,28 +38,21 @@
 //! tables), as `../shared/spec/conventions.md` fixes: counterclockwise, in the part's
 //! frame, the jaw direction `θ` with jaw normal `n(θ) = (−sin θ, cos θ)`.
 
-pub mod antipodal;
-pub mod arc;
-pub mod bernstein;
+pub mod analysis;
 pub mod curve;
-pub mod curved_hull;
 pub mod error;
 pub mod extrema;
-pub mod feature;
 pub mod geom;
 pub mod hull;
-pub mod mass;
 pub mod pair;
 pub mod part;
-pub mod piece;
 pub mod plan;
 pub mod read;
 pub mod report;
-pub mod simple;
 pub mod tolerance;
 pub mod transfer;
-pub mod verify;
 
+pub use analysis::{analyze, Analysis, Error};
 pub use error::{NoPlan, PartError, ReadError};
 pub use extrema::{AnalysisError, Extrema};
 pub use geom::Point;
@@ -49,131 +60,3 @@ pub use hull::Hull;
 pub use part::Part;
 pub use plan::{Plan, PlanKind};
 pub use transfer::{Transfer, TransferKind};
-
-use tolerance::Tolerance;
-
-/// Everything graspfn knows about a part: hull, center of mass, the extrema of its
-/// diameter and radius functions, and its squeeze, push and push-grasp functions.
-#[derive(Clone, Debug)]
-pub struct Analysis {
-    /// The part's name.
-    pub name: String,
-    /// The unit of its coordinates, if known.
-    pub units: Option<String>,
-    /// The center of mass used (the file's, or the region's area centroid).
-    pub center_of_mass: Point,
-    /// The area of the part's region (outline minus holes).
-    pub area: f64,
-    /// The convex hull.
-    pub hull: Hull,
-    /// Tolerances of this part.
-    pub tolerance: Tolerance,
-    /// Extrema of the diameter function.
-    pub diameter: Extrema,
-    /// Extrema of the radius function about the center of mass.
-    pub radius: Extrema,
-    /// The squeeze function.
-    pub squeeze: Transfer,
-    /// The push function.
-    pub push: Transfer,
-    /// The push-grasp function.
-    pub push_grasp: Transfer,
-}
-
-/// Why a part could not be analysed.
-#[derive(Clone, Debug, thiserror::Error, PartialEq, Eq)]
-pub enum Error {
-    /// The part is not valid (bad input).
-    #[error(transparent)]
-    Part(#[from] PartError),
-    /// The computation broke down.
-    #[error("analysis failed: {0}")]
-    Analysis(#[from] AnalysisError),
-}
-
-/// Analyses a validated part.
-pub fn analyze(part: &Part) -> Result<Analysis, Error> {
-    let tol = part.tolerance;
-    let hull = Hull::of_part(part)?;
-    let (area, centroid) = mass::region_moments(part);
-    let center_of_mass = part.center_of_mass.unwrap_or(centroid);
-    let outside = || -> Error {
-        PartError::new(
-            "center_of_mass",
-            format!(
-                "({}, {}) is not inside the part's convex hull, so pushing is undefined",
-                center_of_mass.x, center_of_mass.y
-            ),
-        )
-        .into()
-    };
-    if !strictly_inside(&hull, center_of_mass, &tol) {
-        return Err(outside());
-    }
-    let diameter = extrema::diameter_extrema(&hull, &tol)?;
-    let radius = extrema::radius_extrema(&hull, center_of_mass, &tol)?;
-    // Inside the hull exactly when the radius is positive everywhere: its minima (and
-    // ramps) decide it, also where a curved edge passes near the point.
-    let lowest = radius
-        .extrema
-        .iter()
-        .map(|e| e.value)
-        .chain(radius.ramps.iter().map(|r| r.value))
-        .fold(f64::INFINITY, f64::min);
-    if lowest <= tol.join {
-        return Err(outside());
-    }
-    let squeeze = Transfer::from_extrema(TransferKind::Squeeze, &diameter);
-    let push = Transfer::from_extrema(TransferKind::Push, &radius);
-    let push_grasp = Transfer::push_grasp(&push, &squeeze);
-    Ok(Analysis {
-        name: part.name.clone(),
-        units: part.units.clone(),
-        center_of_mass,
-        area,
-        hull,
-        tolerance: tol,
-        diameter,
-        radius,
-        squeeze,
-        push,
-        push_grasp,
-    })
-}
-
-/// Is `p` inside every supporting line of the hull where a feature's normal range
-/// starts, by more than the join tolerance? (For a polygon: every edge line.)
-fn strictly_inside(hull: &Hull, p: Point, tol: &Tolerance) -> bool {
-    (0..hull.feature_count()).all(|f| {
-        // The outward normal at breaks[f] is the tangent there turned clockwise.
-        let t = hull.tangents[f];
-        let q = hull.support_point(f, hull.breaks[f]);
-        (q - p).dot(geom::Vec2::new(t.y, -t.x)) > tol.join
-    })
-}
-
-impl Analysis {
-    /// The transfer function that plans of `kind` are made of: the squeeze or the
-    /// push-grasp function.
-    pub fn transfer(&self, kind: PlanKind) -> &Transfer {
-        match kind {
-            PlanKind::Squeeze => &self.squeeze,
-            PlanKind::PushGrasp => &self.push_grasp,
-        }
-    }
-
-    /// The optimal squeeze or push-grasp plan.
-    pub fn plan(&self, kind: PlanKind) -> Result<Plan, NoPlan> {
-        plan::plan(self.transfer(kind))
-    }
-
-    /// `d(θ)` (θ in radians).
-    pub fn diameter_at(&self, theta: f64) -> f64 {
-        extrema::diameter_at(&self.hull, theta)
-    }
-
-    /// `r(θ)` about the center of mass (θ in radians).
-    pub fn radius_at(&self, theta: f64) -> f64 {
-        extrema::radius_at(&self.hull, self.center_of_mass, theta)
-    }
-}

@@ -293,8 +293,8 @@ fn unnormalised_weights_give_the_same_part() {
             .arcs
             .iter()
             .map(|arc| match arc {
-                graspfn::arc::Arc::Bezier(b) => {
-                    graspfn::arc::Arc::Bezier(graspfn::arc::RationalBezier {
+                graspfn::curve::Arc::Bezier(b) => {
+                    graspfn::curve::Arc::Bezier(graspfn::curve::RationalBezier {
                         ctrl: b
                             .ctrl
                             .iter()

@@ -287,7 +287,7 @@ fn lwpolyline_with_bulges() {
         .outline
         .arcs
         .iter()
-        .any(|a| matches!(a, graspfn::arc::Arc::Circular(_))));
+        .any(|a| matches!(a, graspfn::curve::Arc::Circular(_))));
     let a = analyze(&l.part).unwrap();
     let area = 40.0 + 4.0 * PI - PI;
     assert!((a.area - area).abs() < 1e-9, "{}", a.area);
@@ -739,7 +739,7 @@ fn svg_arcs_stay_circular_and_ellipses_exact() {
         .outline
         .arcs
         .iter()
-        .all(|a| matches!(a, graspfn::arc::Arc::Circular(_))));
+        .all(|a| matches!(a, graspfn::curve::Arc::Circular(_))));
     let a = analyze(&l.part).unwrap();
     assert!((a.area - 25.0 * PI).abs() < 1e-9);
     assert!(

@@ -2,7 +2,7 @@
 //! exact rational quadratic Bézier arcs, and the choice of the part among a drawing's
 //! closed outlines (the largest is the part, the outlines inside it its holes).
 
-use crate::arc::{Arc, CircularArc, RationalBezier};
+use crate::curve::arc::{Arc, CircularArc, RationalBezier};
 use crate::error::PartError;
 use crate::geom::{angle_of, bounding_box, dir, dir_deriv, polygon_area, Point, Vec2};
 use crate::part::{inside_polygon, LoopInput};

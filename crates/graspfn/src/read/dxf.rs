@@ -18,7 +18,7 @@
 //! Block references (`INSERT`) are not expanded (a warning says so); paper-space
 //! entities are not read.
 
-use crate::arc::{Arc, CircularArc, RationalBezier, MAX_DEGREE};
+use crate::curve::arc::{Arc, CircularArc, RationalBezier, MAX_DEGREE};
 use crate::error::PartError;
 use crate::geom::{bounding_box, Point, Vec2};
 use crate::part::ARC_LIMIT;

@@ -5,7 +5,7 @@
 //! complaint names its place in the file's own terms (`boundary arc 3: 'to' must be
 //! [x, y]`). Syntax errors keep `serde_json`'s line and column.
 
-use crate::arc::{Arc, CircularArc, RationalBezier, MAX_DEGREE};
+use crate::curve::arc::{Arc, CircularArc, RationalBezier, MAX_DEGREE};
 use crate::error::PartError;
 use crate::geom::Point;
 use crate::part::{LoopInput, Part};
@@ -434,6 +434,6 @@ mod tests {
         // Given clockwise, with r running backwards: turned counterclockwise.
         assert_eq!(p.outline.arcs.len(), 3);
         assert!(p.outline.origin.iter().any(|o| o.reversed));
-        assert!(crate::mass::loop_moments(&p.outline, Point::ZERO).area > 0.0);
+        assert!(crate::part::mass::loop_moments(&p.outline, Point::ZERO).area > 0.0);
     }
 }

@@ -15,7 +15,7 @@ pub mod nurbs;
 pub mod svg;
 pub mod units;
 
-use crate::arc::Arc;
+use crate::curve::arc::Arc;
 use crate::error::{PartError, ReadError};
 use crate::geom::Point;
 use crate::part::{LoopInput, Part};

@@ -165,7 +165,7 @@ pub fn to_beziers(p: usize, knots: &[f64], ctrl: &[H]) -> Result<Vec<Vec<H>>, St
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::arc::RationalBezier;
+    use crate::curve::arc::RationalBezier;
 
     /// de Boor's algorithm in homogeneous coordinates: the curve's point at `u`.
     fn de_boor(p: usize, knots: &[f64], ctrl: &[H], u: f64) -> (f64, f64) {

@@ -21,7 +21,7 @@
 //! text, and elements with `display: none`. `use` elements are not followed (a warning
 //! says so); a nested `svg` element is refused.
 
-use crate::arc::{Arc, RationalBezier};
+use crate::curve::arc::{Arc, RationalBezier};
 use crate::error::PartError;
 use crate::geom::{Point, Vec2};
 use crate::part::ARC_LIMIT;

@@ -3,13 +3,13 @@
 //! stylesheet or font to fetch, readable without a network connection. It is also
 //! well-formed XML, so that tests and scripts can parse it.
 
+use crate::analysis::Analysis;
 use crate::error::NoPlan;
 use crate::plan::Plan;
 use crate::report::json::{
     analysis_report, plan_report, FunctionReport, PlanReport, TransferReport,
 };
 use crate::report::plot::{deg2, esc, num, plural, unit};
-use crate::Analysis;
 use std::fmt::Write;
 
 /// The pictures by file name, as [`super::Report`] holds them.

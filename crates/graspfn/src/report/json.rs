@@ -1,11 +1,11 @@
 //! The report JSON of the conventions ("Reports (JSON)"): angles in degrees, normalised
 //! into `[0, period)`, numbers in full `f64` precision.
 
+use crate::analysis::Analysis;
 use crate::extrema::Extrema;
 use crate::geom::{deg, wrap, wrap_snap, Point};
 use crate::plan::Plan;
 use crate::transfer::{PieceKind, Transfer};
-use crate::Analysis;
 use serde::Serialize;
 
 /// `graspfn analyze --json`.

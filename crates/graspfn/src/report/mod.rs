@@ -17,11 +17,11 @@ pub mod svg;
 pub mod table;
 pub mod trace;
 
+use crate::analysis::Analysis;
 use crate::error::NoPlan;
 use crate::part::Part;
 use crate::plan::{Plan, PlanKind};
 use crate::transfer::TransferKind;
-use crate::Analysis;
 use std::io;
 use std::path::{Path, PathBuf};
 

@@ -9,7 +9,7 @@
 //! attributes, never `<style>` sheets, so that the pictures can be inlined into one
 //! HTML page without their rules leaking into each other.
 
-use crate::arc::Arc;
+use crate::curve::arc::Arc;
 use crate::geom::Point;
 use std::fmt::Write;
 
@@ -53,7 +53,7 @@ pub fn plural(n: usize, thing: &str) -> String {
 }
 
 /// The part's unit after a space, or nothing.
-pub fn unit(a: &crate::Analysis) -> String {
+pub fn unit(a: &crate::analysis::Analysis) -> String {
     a.units.clone().map(|u| format!(" {u}")).unwrap_or_default()
 }
 

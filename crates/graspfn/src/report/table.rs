@@ -1,5 +1,6 @@
 //! Tables for people: extrema, pieces and plans, angles to 0.01°, lengths with units.
 
+use crate::analysis::Analysis;
 use crate::extrema::Extrema;
 use crate::geom::{deg, wrap, wrap_snap};
 use crate::plan::Plan;
@@ -7,7 +8,6 @@ use crate::report::json::symmetry_deg;
 use crate::report::json::STEP_SNAP;
 use crate::report::plot::{plural, unit};
 use crate::transfer::{PieceKind, Transfer};
-use crate::Analysis;
 use std::fmt::Write;
 
 fn num(x: f64) -> String {

@@ -389,7 +389,7 @@ impl BruteCurves {
 /// A closed curve `c(t)` (point and derivative), `t ∈ [0, 2π)`, as `n` Hermite cubic
 /// Bézier arcs.
 pub fn hermite_loop(n: usize, c: impl Fn(f64) -> (Point, Vec2)) -> graspfn::Part {
-    use graspfn::arc::{Arc, RationalBezier};
+    use graspfn::curve::{Arc, RationalBezier};
     use graspfn::part::LoopInput;
     let h = TAU / n as f64;
     let arcs = (0..n)

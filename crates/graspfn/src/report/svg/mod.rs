@@ -14,10 +14,11 @@
 //! `class="piece step"`, `class="plan-interval"`, `class="trace-cell"`,
 //! `class="no-plan"`. Angles in `data-*` attributes are degrees in full precision.
 
+use crate::analysis::Analysis;
 use crate::error::NoPlan;
 use crate::extrema::{Extrema, Extremum, Kind};
 use crate::geom::{deg, dir, wrap, wrap_snap, Point, Vec2, HALF_TURN};
-use crate::hull::Edge;
+use crate::hull::feature::Edge;
 use crate::part::Part;
 use crate::plan::{Plan, PlanKind};
 use crate::report::json::symmetry_deg;
@@ -28,7 +29,6 @@ use crate::report::plot::{
 };
 use crate::report::trace::{plan_traces, TraceStep};
 use crate::transfer::{PieceKind, Transfer, TransferKind};
-use crate::Analysis;
 use std::f64::consts::FRAC_PI_2;
 use std::fmt::Write;
 
@@ -308,7 +308,7 @@ pub fn part_svg(part: &Part, a: &Analysis) -> String {
         .arcs
         .iter()
         .flat_map(|arc| match arc {
-            crate::arc::Arc::Segment { from, .. } => vec![*from],
+            crate::curve::arc::Arc::Segment { from, .. } => vec![*from],
             _ => arc.sample(16),
         })
         .chain(a.hull.vertices.iter().copied())

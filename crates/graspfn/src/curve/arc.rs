@@ -55,6 +55,26 @@ pub struct CircularArc {
     pub sweep: f64,
 }
 
+/// Where a loop's arc came from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ArcOrigin {
+    /// Index of the arc (or polygon edge) in the file.
+    pub index: usize,
+    /// Whether the arc runs against the file's parameter.
+    pub reversed: bool,
+}
+
+impl ArcOrigin {
+    /// The file's parameter of the loop arc's parameter `t`.
+    pub fn file_param(&self, t: f64) -> f64 {
+        if self.reversed {
+            1.0 - t
+        } else {
+            t
+        }
+    }
+}
+
 impl Arc {
     /// Moves the start to `p` (an end within the join tolerance of its neighbour's):
     /// a segment's end point, a Bézier curve's first control point (weight kept); a

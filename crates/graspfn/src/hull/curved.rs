@@ -18,13 +18,13 @@
 //! pairwise (divide and conquer). A boundary that is one convex run, the common case of
 //! a convex curved part, is its own hull and costs one linear pass.
 
-use crate::curve::Rect;
+use crate::curve::piece::{Bend, ConvexArc, Piece};
+use crate::curve::rect::Rect;
 use crate::geom::{dir_deriv, lift_into, orient, Point, Vec2, TURN};
-use crate::hull::{Edge, Hull, Normals};
+use crate::hull::feature::{Edge, Hull, Normals};
 use crate::pair::{
     drop_slivers, pair_runs, push_run, quick_sign, run_end, Relation, Run, Span, Support,
 };
-use crate::piece::{Bend, ConvexArc, Piece};
 use crate::tolerance::Tolerance;
 use std::f64::consts::FRAC_PI_2;
 

@@ -17,8 +17,7 @@
 //! tolerates any error; its margin is reported as 180°.
 
 use crate::geom::wrap;
-use crate::plan::largest_jump;
-use crate::transfer::Transfer;
+use crate::transfer::function::{largest_jump, Transfer};
 
 /// Interval ends this close to a piece boundary count on both sides (radians).
 pub const VERIFY_TOL: f64 = 1e-12;

@@ -13,11 +13,11 @@
 //! Each piece remembers where it came from, so that contact points are reported in the
 //! file's own arcs and parameters.
 
-use crate::arc::{Arc, RationalBezier};
-use crate::bernstein::{error_bound, Bernstein, Roots};
+use crate::curve::arc::{Arc, ArcOrigin, RationalBezier};
+use crate::curve::bernstein::{error_bound, Bernstein, Roots};
+use crate::curve::rect::Rect;
 use crate::error::PartError;
 use crate::geom::{Point, Vec2};
-use crate::part::{ArcOrigin, Loop};
 
 /// A circle: center and radius.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -121,7 +121,7 @@ pub struct ConvexArc {
     /// Where it came from.
     pub source: Source,
     /// A box that holds the arc (its control points').
-    pub bbox: crate::curve::Rect,
+    pub bbox: Rect,
 }
 
 impl ConvexArc {
@@ -376,11 +376,16 @@ fn bend_sign(b: &RationalBezier) -> i8 {
     }
 }
 
-/// The pieces of a validated loop.
-pub fn pieces_of_loop(l: &Loop, prefix: &str) -> Result<Vec<Piece>, PartError> {
-    let mut out = Vec::with_capacity(l.arcs.len());
-    for (i, a) in l.arcs.iter().enumerate() {
-        let origin = l.origin[i];
+/// The pieces of a validated loop: its arcs, joined end to end, and where each came from
+/// in the file (`prefix` names the loop in errors: `boundary`, `holes[1]`).
+pub fn pieces_of_arcs(
+    arcs: &[Arc],
+    origins: &[ArcOrigin],
+    prefix: &str,
+) -> Result<Vec<Piece>, PartError> {
+    let mut out = Vec::with_capacity(arcs.len());
+    for (i, a) in arcs.iter().enumerate() {
+        let origin = origins[i];
         match a {
             Arc::Segment { from, to } => out.push(Piece::Segment {
                 from: *from,
@@ -517,7 +522,7 @@ mod tests {
             r#"{"boundary": [{"type": "circular_arc", "center": [1, 2], "radius": 3, "start_deg": 0, "end_deg": 360}]}"#,
         )
         .expect("a circle is a part");
-        let ps = pieces_of_loop(&part.outline, "boundary").unwrap();
+        let ps = pieces_of_arcs(&part.outline.arcs, &part.outline.origin, "boundary").unwrap();
         assert_eq!(ps.len(), 4);
     }
 }

@@ -1,4 +1,4 @@
-//! Optimal sensorless plans: Goldberg's algorithm ("Orienting polygonal parts without
+//! The planner: optimal sensorless plans by Goldberg's algorithm ("Orienting polygonal parts without
 //! sensors", Algorithmica 10, 1993), for squeeze and for push-grasp functions, with ramps
 //! (Rao & Goldberg 1995).
 //!
@@ -19,12 +19,13 @@
 //!
 //! The actions are then set forwards, the first at 0: each shifts the gripper so that
 //! the previous image lands centred inside the next stage's interval. Every plan is
-//! verified ([`crate::verify`]) and its margin, the error each action may make, measured.
+//! verified ([`crate::plan::verify`]) and its margin, the error each action may make,
+//! measured.
 
 use crate::error::NoPlan;
 use crate::geom::{angle_close, wrap_snap};
-use crate::transfer::{Breakpoint, Transfer, TransferKind};
-use crate::verify::{margin, verify, FINAL_TOL, VERIFY_TOL};
+use crate::plan::verify::{margin, verify, FINAL_TOL, VERIFY_TOL};
+use crate::transfer::function::{largest_jump, Breakpoint, Transfer, TransferKind};
 
 /// Images must be narrower than their target interval by at least this (radians).
 pub const STRICT: f64 = 1e-9;
@@ -194,22 +195,6 @@ pub fn plan(f: &Transfer) -> Result<Plan, NoPlan> {
 
 fn width(iv: (f64, f64)) -> f64 {
     iv.1 - iv.0
-}
-
-/// The breakpoint with the largest jump `F(b) − F(b⁻)`: cutting the circle there
-/// gives the narrowest image of the whole circle, `T` minus the jump. Of jumps equal
-/// within [`STRICT`] the first is taken, so that rounding never changes the choice.
-pub fn largest_jump(bps: &[Breakpoint]) -> Breakpoint {
-    let jump = |b: &Breakpoint| b.right - b.left;
-    let max = bps.iter().map(jump).fold(f64::NEG_INFINITY, f64::max);
-    bps.iter()
-        .copied()
-        .find(|b| jump(b) >= max - STRICT)
-        .unwrap_or(Breakpoint {
-            at: 0.0,
-            right: 0.0,
-            left: 0.0,
-        })
 }
 
 /// The widest interval `[Bᵢ, Bⱼ)` with `i` among the first `k` breakpoints and image

@@ -1,96 +1,18 @@
-//! The part: one closed outline of arcs, optional holes, an optional center of mass,
-//! validated so that every later stage may rely on it.
-//!
-//! [`Part::new`] is the only way to make a part, and it either returns a part that is a
+//! Validation: [`Part::new`] is the only way to make a part, and it either returns a part that is a
 //! simple, closed, counterclockwise boundary of positive area, or an error that names
 //! the place. Its only silent repairs are the documented ones: a boundary given
 //! clockwise is turned counterclockwise, and an arc that runs against its neighbours is
 //! reversed (ends that meet within the join tolerance are snapped together).
 
-use crate::arc::{Arc, MAX_DEGREE};
+use crate::curve::arc::{Arc, ArcOrigin, MAX_DEGREE};
+use crate::curve::piece::positive_weights;
 use crate::error::PartError;
 use crate::geom::{bounding_box, orient, polygon_area, Point};
-use crate::simple::find_crossing_in;
+use crate::part::boundary::{Loop, LoopInput, Part, ARC_LIMIT, COORDINATE_LIMIT};
+use crate::part::flatten::{flatten_loop, inside_polygon, FLATNESS};
+use crate::part::mass::loop_moments;
+use crate::part::simple::find_crossing_in;
 use crate::tolerance::Tolerance;
-
-/// The largest magnitude of a coordinate that graspfn accepts.
-pub const COORDINATE_LIMIT: f64 = 1e12;
-
-/// The largest number of arcs (or polygon vertices) of one part, outline and holes
-/// together.
-pub const ARC_LIMIT: usize = 2_000_000;
-
-/// Curved arcs are flattened within this fraction of the part's size to test that the
-/// boundary is simple (two parts of a boundary closer than that count as touching).
-pub const FLATNESS: f64 = 1e-7;
-
-/// The most points a flattened boundary may have.
-pub const FLAT_LIMIT: usize = 20_000_000;
-
-/// One closed boundary as given: arcs, or a polygon's vertices.
-#[derive(Clone, Debug, PartialEq)]
-pub enum LoopInput {
-    /// Arcs in boundary order, each running either way.
-    Arcs(Vec<Arc>),
-    /// The vertices of a polygon, in order; the closing edge is implied.
-    Polygon(Vec<Point>),
-}
-
-/// A closed boundary after validation: arcs joined end to end, counterclockwise.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Loop {
-    /// The arcs, each starting where the previous one ends.
-    pub arcs: Vec<Arc>,
-    /// Whether every arc is a straight segment.
-    pub polygonal: bool,
-    /// For each arc, where it came from in the file: its index there, and whether it
-    /// was turned round (then the file's parameter is `1 − t`).
-    pub origin: Vec<ArcOrigin>,
-}
-
-/// Where a loop's arc came from.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct ArcOrigin {
-    /// Index of the arc (or polygon edge) in the file.
-    pub index: usize,
-    /// Whether the arc runs against the file's parameter.
-    pub reversed: bool,
-}
-
-impl ArcOrigin {
-    /// The file's parameter of the loop arc's parameter `t`.
-    pub fn file_param(&self, t: f64) -> f64 {
-        if self.reversed {
-            1.0 - t
-        } else {
-            t
-        }
-    }
-}
-
-impl Loop {
-    /// The vertices where consecutive arcs meet, starting with the first arc's start.
-    pub fn vertices(&self) -> Vec<Point> {
-        self.arcs.iter().map(Arc::start).collect()
-    }
-}
-
-/// A validated part.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Part {
-    /// The part's name.
-    pub name: String,
-    /// The unit of length of its coordinates, if the file says.
-    pub units: Option<String>,
-    /// The outer boundary, counterclockwise.
-    pub outline: Loop,
-    /// Holes, each counterclockwise (their area is subtracted).
-    pub holes: Vec<Loop>,
-    /// The center of mass given by the file, overriding the computed one.
-    pub center_of_mass: Option<Point>,
-    /// Tolerances for this part's size.
-    pub tolerance: Tolerance,
-}
 
 /// Names a place within one boundary: `boundary arc 3`, `holes[0] vertex 2`, …
 #[derive(Clone, Copy, Debug)]
@@ -255,16 +177,6 @@ impl Part {
             tolerance,
         })
     }
-
-    /// Every loop: the outline first, then the holes.
-    pub fn loops(&self) -> impl Iterator<Item = &Loop> {
-        std::iter::once(&self.outline).chain(&self.holes)
-    }
-
-    /// Whether every arc of the outline is a straight segment.
-    pub fn is_polygon(&self) -> bool {
-        self.outline.polygonal
-    }
 }
 
 fn loop_len(l: &LoopInput) -> usize {
@@ -370,7 +282,7 @@ fn orient_loop(l: Loop, place: &str, tol: &Tolerance) -> Result<Loop, PartError>
         polygon_area(&l.vertices())
     } else {
         let o = l.arcs[0].start();
-        crate::mass::loop_moments(&l, o).area
+        loop_moments(&l, o).area
     };
     if area.abs() <= tol.area {
         return Err(PartError::new(place, "the boundary encloses zero area"));
@@ -442,7 +354,7 @@ fn check_arc(a: &Arc, namer: &Namer, i: usize) -> Result<(), PartError> {
             if b.degree() == 0 {
                 return Err(PartError::new(namer.item(i), "the arc is a single point"));
             }
-            crate::piece::positive_weights(b).map_err(|m| PartError::new(namer.item(i), m))?;
+            positive_weights(b).map_err(|m| PartError::new(namer.item(i), m))?;
             let first = b.point(0.0);
             let zero = (0..=16).all(|k| b.point(k as f64 / 16.0) == first)
                 && b.ctrl
@@ -459,100 +371,6 @@ fn check_arc(a: &Arc, namer: &Namer, i: usize) -> Result<(), PartError> {
         }
     }
     Ok(())
-}
-
-/// A loop's points for the simplicity test: its vertices, with curved arcs flattened so
-/// that every chord stays within `flat` of the arc; and for each segment, the arc it
-/// belongs to.
-fn flatten_loop(l: &Loop, flat: f64) -> (Vec<Point>, Vec<usize>) {
-    let mut pts = Vec::with_capacity(l.arcs.len());
-    let mut owner = Vec::with_capacity(l.arcs.len());
-    for (i, a) in l.arcs.iter().enumerate() {
-        match a {
-            Arc::Segment { from, .. } => {
-                pts.push(*from);
-                owner.push(i);
-            }
-            _ => {
-                let start = pts.len();
-                flatten_arc(a, flat, &mut pts);
-                owner.resize(pts.len(), i);
-                if pts.len() == start {
-                    pts.push(a.start());
-                    owner.push(i);
-                }
-            }
-        }
-        if pts.len() > FLAT_LIMIT {
-            break;
-        }
-    }
-    // Consecutive duplicates (a flattened arc's end is the next arc's start).
-    let mut p2 = Vec::with_capacity(pts.len());
-    let mut o2 = Vec::with_capacity(pts.len());
-    for (k, p) in pts.iter().enumerate() {
-        if p2.last() != Some(p) {
-            p2.push(*p);
-            o2.push(owner[k]);
-        }
-    }
-    while p2.len() > 1 && p2.first() == p2.last() {
-        p2.pop();
-        o2.pop();
-    }
-    (p2, o2)
-}
-
-/// Points along a curved arc from its start (its end excluded), each chord within
-/// `flat` of the curve: Bézier pieces are split until their control points lie within
-/// `flat` of their chord (the curve lies in their convex hull); circular arcs by angle.
-fn flatten_arc(a: &Arc, flat: f64, out: &mut Vec<Point>) {
-    match a {
-        Arc::Segment { from, .. } => out.push(*from),
-        Arc::Circular(c) => {
-            // Sagitta r(1 − cos(δ/2)) ≤ flat.
-            let d = 2.0 * (1.0 - (flat / c.radius).min(1.0)).acos();
-            let k = ((c.sweep.abs() / d.max(1e-6)).ceil() as usize).clamp(2, 1 << 16);
-            for j in 0..k {
-                out.push(c.point(j as f64 / k as f64));
-            }
-        }
-        Arc::Bezier(b) => {
-            let Ok(parts) = crate::piece::positive_weights(b) else {
-                out.push(b.point(0.0));
-                return;
-            };
-            for (p, _, _) in parts {
-                flatten_bezier(&p, flat, 0, out);
-            }
-        }
-    }
-}
-
-fn flatten_bezier(b: &crate::arc::RationalBezier, flat: f64, depth: u32, out: &mut Vec<Point>) {
-    let p0 = b.point(0.0);
-    let p1 = b.point(1.0);
-    let chord = p1 - p0;
-    let len = chord.hypot();
-    let far = b
-        .ctrl
-        .iter()
-        .map(|c| {
-            let q = Point::new(c[0] / c[2], c[1] / c[2]) - p0;
-            if len > 0.0 {
-                (q.cross(chord) / len).abs()
-            } else {
-                q.hypot()
-            }
-        })
-        .fold(0.0, f64::max);
-    if (far <= flat && depth >= 1) || depth >= 24 || out.len() > FLAT_LIMIT {
-        out.push(p0);
-        return;
-    }
-    let (l, r) = b.split(0.5);
-    flatten_bezier(&l, flat, depth + 1, out);
-    flatten_bezier(&r, flat, depth + 1, out);
 }
 
 /// Turns arcs so that each starts where the previous one ends, and snaps the ends
@@ -641,24 +459,6 @@ fn has_three_non_collinear(pts: &[Point]) -> bool {
         return false;
     };
     pts.iter().any(|&c| orient(a, b, c) != 0.0)
-}
-
-/// Is `p` strictly inside the simple polygon (crossing number)?
-pub fn inside_polygon(poly: &[Point], p: Point) -> bool {
-    let n = poly.len();
-    let mut inside = false;
-    for i in 0..n {
-        let a = poly[i];
-        let b = poly[(i + 1) % n];
-        if (a.y > p.y) != (b.y > p.y) {
-            // Sign of the crossing, exactly: is p left of the upward edge?
-            let o = orient(a, b, p);
-            if (o > 0.0) == (b.y > a.y) {
-                inside = !inside;
-            }
-        }
-    }
-    inside
 }
 
 #[cfg(test)]

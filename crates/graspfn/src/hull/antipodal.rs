@@ -11,7 +11,7 @@
 //! far side: there every feature is a pair with it, over its own normal range.
 
 use crate::geom::{Vec2, HALF_TURN};
-use crate::hull::Hull;
+use crate::hull::feature::Hull;
 
 /// What touches the far jaw (normal `φ + π`) during a piece.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -126,8 +126,8 @@ pub fn central_pieces(hull: &Hull, tol: f64) -> Vec<Piece> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::feature::Feature;
     use crate::geom::Point;
+    use crate::hull::feature::Feature;
 
     #[test]
     fn rectangle_pairs_opposite_vertices() {

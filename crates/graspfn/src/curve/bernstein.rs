@@ -233,7 +233,7 @@ struct Found {
 }
 
 fn binom(n: usize, k: usize) -> f64 {
-    crate::arc::binomial(n, k)
+    crate::curve::arc::binomial(n, k)
 }
 
 fn same_degree(a: &Bernstein, b: &Bernstein) -> (Bernstein, Bernstein) {

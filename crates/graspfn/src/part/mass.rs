@@ -12,12 +12,13 @@
 //! 16-point Gauss–Legendre integrates exactly (it is exact to degree 31). Rational arcs
 //! and circular arcs (integrated in their angle) are integrated adaptively, halving
 //! until two levels agree to `1e-13` of the integral, or to the rounding noise of the
-//! integrand ([`NOISE`] times the arc's distance from the origin to the integrand's
+//! integrand ([`NOISE`](crate::curve::quadrature::NOISE) times the arc's distance from the origin to the integrand's
 //! power): that is the stated accuracy.
 
-use crate::arc::Arc;
+use crate::curve::arc::Arc;
+use crate::curve::quadrature::{adaptive, gauss_legendre, NOISE};
 use crate::geom::{Point, Vec2};
-use crate::part::{Loop, Part};
+use crate::part::boundary::{Loop, Part};
 
 /// Area and first moment of a region.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -83,111 +84,6 @@ pub fn arc_moments(a: &Arc, o: Point) -> (f64, Vec2) {
     (r[0], Vec2::new(r[1], r[2]))
 }
 
-/// The length of a Bézier arc, `∫|P'(t)| dt`, adaptively (see the module notes).
-pub fn arc_length(b: &crate::arc::RationalBezier) -> f64 {
-    let g = |t: f64| [b.deriv(t).hypot()];
-    adaptive(&g, 0.0, 1.0, NOISE * b.scale(), 0)[0]
-}
-
-/// The rounding noise of an integrand computed from coordinates of size 1: its
-/// derivatives are differences of such coordinates, so an arc much smaller than its
-/// distance from the origin cannot be integrated to better than this times that
-/// distance (to the integrand's power). Refining below it is futile.
-pub const NOISE: f64 = 64.0 * f64::EPSILON;
-
-/// Nodes and weights of 16-point Gauss–Legendre on `[0, 1]`, by Newton's method on the
-/// Legendre polynomial.
-fn gl16() -> &'static [(f64, f64); 16] {
-    static TABLE: std::sync::OnceLock<[(f64, f64); 16]> = std::sync::OnceLock::new();
-    TABLE.get_or_init(|| {
-        let n = 16;
-        let mut out = [(0.0, 0.0); 16];
-        for (i, slot) in out.iter_mut().enumerate() {
-            let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
-            let mut dp = 0.0;
-            for _ in 0..100 {
-                let (mut p0, mut p1) = (1.0, x);
-                for k in 2..=n {
-                    let p2 = ((2 * k - 1) as f64 * x * p1 - (k - 1) as f64 * p0) / k as f64;
-                    p0 = p1;
-                    p1 = p2;
-                }
-                dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
-                let dx = p1 / dp;
-                x -= dx;
-                if dx.abs() < 1e-17 {
-                    break;
-                }
-            }
-            let w = 2.0 / ((1.0 - x * x) * dp * dp);
-            *slot = (0.5 * (1.0 - x), 0.5 * w);
-        }
-        out
-    })
-}
-
-fn gauss_legendre<const K: usize>(f: &dyn Fn(f64) -> [f64; K], a: f64, b: f64) -> [f64; K] {
-    let mut s = [0.0; K];
-    let h = b - a;
-    for &(x, w) in gl16() {
-        let v = f(a + h * x);
-        for k in 0..K {
-            s[k] += w * h * v[k];
-        }
-    }
-    s
-}
-
-/// Adaptive Gauss–Legendre: halves until two levels agree to `rel` of the integral's
-/// size (or to `abs`), at most [`MAX_DEPTH`] times.
-fn adaptive<const K: usize>(
-    f: &dyn Fn(f64) -> [f64; K],
-    a: f64,
-    b: f64,
-    abs: f64,
-    depth: u32,
-) -> [f64; K] {
-    let whole = gauss_legendre(f, a, b);
-    adaptive_from(f, a, b, whole, abs, depth)
-}
-
-/// The most halvings of one integral (so at most `2^MAX_DEPTH` panels).
-pub const MAX_DEPTH: u32 = 12;
-
-/// Relative accuracy of the adaptive integrals.
-pub const REL_ACCURACY: f64 = 1e-13;
-
-fn adaptive_from<const K: usize>(
-    f: &dyn Fn(f64) -> [f64; K],
-    a: f64,
-    b: f64,
-    whole: [f64; K],
-    abs: f64,
-    depth: u32,
-) -> [f64; K] {
-    let m = 0.5 * (a + b);
-    let l = gauss_legendre(f, a, m);
-    let r = gauss_legendre(f, m, b);
-    let mut halves = [0.0; K];
-    let mut err: f64 = 0.0;
-    let mut size: f64 = 0.0;
-    for k in 0..K {
-        halves[k] = l[k] + r[k];
-        err = err.max((halves[k] - whole[k]).abs());
-        size = size.max(l[k].abs() + r[k].abs());
-    }
-    if err <= abs.max(REL_ACCURACY * size) || depth >= MAX_DEPTH {
-        return halves;
-    }
-    let l = adaptive_from(f, a, m, l, 0.5 * abs, depth + 1);
-    let r = adaptive_from(f, m, b, r, 0.5 * abs, depth + 1);
-    let mut out = [0.0; K];
-    for k in 0..K {
-        out[k] = l[k] + r[k];
-    }
-    out
-}
-
 fn segment_moments(p: Vec2, q: Vec2) -> (f64, Vec2) {
     let c = p.cross(q);
     (0.5 * c, (p + q) * (c / 6.0))
@@ -235,7 +131,7 @@ mod tests {
         assert!((r[0] - 1.0 / 30.0).abs() < 1e-15);
         assert!((r[1] - 3f64.sin() / 3.0).abs() < 1e-15);
         // A unit disc as one circular arc: area π, centroid at its center.
-        let c = crate::arc::CircularArc {
+        let c = crate::curve::arc::CircularArc {
             center: Point::new(2.0, -1.0),
             radius: 1.0,
             start: 0.3,

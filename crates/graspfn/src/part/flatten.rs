@@ -1,0 +1,126 @@
+//! Curved boundaries flattened for the simplicity test: polylines whose every chord
+//! stays within a given distance of the arc it replaces (never used to find extrema).
+
+use crate::curve::arc::{Arc, RationalBezier};
+use crate::curve::piece::positive_weights;
+use crate::geom::{orient, Point};
+use crate::part::boundary::Loop;
+
+/// Curved arcs are flattened within this fraction of the part's size to test that the
+/// boundary is simple (two parts of a boundary closer than that count as touching).
+pub const FLATNESS: f64 = 1e-7;
+
+/// The most points a flattened boundary may have.
+pub const FLAT_LIMIT: usize = 20_000_000;
+
+/// A loop's points for the simplicity test: its vertices, with curved arcs flattened so
+/// that every chord stays within `flat` of the arc; and for each segment, the arc it
+/// belongs to.
+pub fn flatten_loop(l: &Loop, flat: f64) -> (Vec<Point>, Vec<usize>) {
+    let mut pts = Vec::with_capacity(l.arcs.len());
+    let mut owner = Vec::with_capacity(l.arcs.len());
+    for (i, a) in l.arcs.iter().enumerate() {
+        match a {
+            Arc::Segment { from, .. } => {
+                pts.push(*from);
+                owner.push(i);
+            }
+            _ => {
+                let start = pts.len();
+                flatten_arc(a, flat, &mut pts);
+                owner.resize(pts.len(), i);
+                if pts.len() == start {
+                    pts.push(a.start());
+                    owner.push(i);
+                }
+            }
+        }
+        if pts.len() > FLAT_LIMIT {
+            break;
+        }
+    }
+    // Consecutive duplicates (a flattened arc's end is the next arc's start).
+    let mut p2 = Vec::with_capacity(pts.len());
+    let mut o2 = Vec::with_capacity(pts.len());
+    for (k, p) in pts.iter().enumerate() {
+        if p2.last() != Some(p) {
+            p2.push(*p);
+            o2.push(owner[k]);
+        }
+    }
+    while p2.len() > 1 && p2.first() == p2.last() {
+        p2.pop();
+        o2.pop();
+    }
+    (p2, o2)
+}
+
+/// Points along a curved arc from its start (its end excluded), each chord within
+/// `flat` of the curve: Bézier pieces are split until their control points lie within
+/// `flat` of their chord (the curve lies in their convex hull); circular arcs by angle.
+fn flatten_arc(a: &Arc, flat: f64, out: &mut Vec<Point>) {
+    match a {
+        Arc::Segment { from, .. } => out.push(*from),
+        Arc::Circular(c) => {
+            // Sagitta r(1 − cos(δ/2)) ≤ flat.
+            let d = 2.0 * (1.0 - (flat / c.radius).min(1.0)).acos();
+            let k = ((c.sweep.abs() / d.max(1e-6)).ceil() as usize).clamp(2, 1 << 16);
+            for j in 0..k {
+                out.push(c.point(j as f64 / k as f64));
+            }
+        }
+        Arc::Bezier(b) => {
+            let Ok(parts) = positive_weights(b) else {
+                out.push(b.point(0.0));
+                return;
+            };
+            for (p, _, _) in parts {
+                flatten_bezier(&p, flat, 0, out);
+            }
+        }
+    }
+}
+
+fn flatten_bezier(b: &RationalBezier, flat: f64, depth: u32, out: &mut Vec<Point>) {
+    let p0 = b.point(0.0);
+    let p1 = b.point(1.0);
+    let chord = p1 - p0;
+    let len = chord.hypot();
+    let far = b
+        .ctrl
+        .iter()
+        .map(|c| {
+            let q = Point::new(c[0] / c[2], c[1] / c[2]) - p0;
+            if len > 0.0 {
+                (q.cross(chord) / len).abs()
+            } else {
+                q.hypot()
+            }
+        })
+        .fold(0.0, f64::max);
+    if (far <= flat && depth >= 1) || depth >= 24 || out.len() > FLAT_LIMIT {
+        out.push(p0);
+        return;
+    }
+    let (l, r) = b.split(0.5);
+    flatten_bezier(&l, flat, depth + 1, out);
+    flatten_bezier(&r, flat, depth + 1, out);
+}
+
+/// Is `p` strictly inside the simple polygon (crossing number)?
+pub fn inside_polygon(poly: &[Point], p: Point) -> bool {
+    let n = poly.len();
+    let mut inside = false;
+    for i in 0..n {
+        let a = poly[i];
+        let b = poly[(i + 1) % n];
+        if (a.y > p.y) != (b.y > p.y) {
+            // Sign of the crossing, exactly: is p left of the upward edge?
+            let o = orient(a, b, p);
+            if (o > 0.0) == (b.y > a.y) {
+                inside = !inside;
+            }
+        }
+    }
+    inside
+}
