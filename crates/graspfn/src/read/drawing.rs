@@ -6,7 +6,8 @@ use crate::curve::arc::{Arc, CircularArc, RationalBezier};
 use crate::error::PartError;
 use crate::geom::{angle_of, bounding_box, dir, dir_deriv, polygon_area, Point, Vec2};
 use crate::part::{inside_polygon, LoopInput};
-use crate::read::{units, Loaded, LoopPlaces, PartInput, Places, ReadOptions};
+use crate::read::input::{Loaded, LoopPlaces, PartInput, Places, ReadOptions};
+use crate::read::units;
 use kurbo::Affine;
 use std::f64::consts::{FRAC_PI_2, TAU};
 

@@ -9,7 +9,7 @@ use crate::curve::arc::{Arc, CircularArc, RationalBezier, MAX_DEGREE};
 use crate::error::PartError;
 use crate::geom::Point;
 use crate::part::{LoopInput, Part};
-use crate::read::PartInput;
+use crate::read::input::PartInput;
 use serde_json::{Map, Value};
 
 /// Parses a part file's text; `default_name` names a part whose file gives no name.

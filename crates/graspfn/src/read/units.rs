@@ -4,7 +4,7 @@
 //! where it does not, `--units U` only says that the coordinates are in `U`.
 
 use crate::error::PartError;
-use crate::read::{PartInput, ReadOptions};
+use crate::read::input::{PartInput, ReadOptions};
 
 /// The units graspfn can convert between: names (the first is the one reported), and
 /// the length of one unit in millimetres.

@@ -6,13 +6,14 @@
 use crate::analysis::Analysis;
 use crate::error::NoPlan;
 use crate::plan::Plan;
+use crate::report::files::file_in;
 use crate::report::json::{
     analysis_report, plan_report, FunctionReport, PlanReport, TransferReport,
 };
 use crate::report::plot::{deg2, esc, num, plural, unit};
 use std::fmt::Write;
 
-/// The pictures by file name, as [`super::Report`] holds them.
+/// The pictures by file name, as [`Report`](crate::report::files::Report) holds them.
 pub struct Pictures<'a> {
     /// `(file name, SVG)` pairs.
     pub files: &'a [(String, String)],
@@ -20,7 +21,7 @@ pub struct Pictures<'a> {
 
 impl Pictures<'_> {
     fn get(&self, name: &str) -> &str {
-        super::file_in(self.files, name).unwrap_or("")
+        file_in(self.files, name).unwrap_or("")
     }
 }
 
