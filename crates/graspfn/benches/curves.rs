@@ -10,7 +10,8 @@ mod common;
 
 use common::curves::{flower, flower_curve, hermite_loop};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use graspfn::curve::piece::{ConvexArc, ParamMap, Source};
+use graspfn::curve::convex::ConvexArc;
+use graspfn::curve::piece::{ParamMap, Source};
 use graspfn::curve::RationalBezier;
 use graspfn::geom::{Point, Vec2};
 use graspfn::pair::{pair_runs, Relation, Span, Support};
@@ -97,7 +98,7 @@ fn pairs(c: &mut Criterion) {
         c.bench_function(name, |b| {
             b.iter(|| {
                 let mut out = Vec::new();
-                pair_runs(near, far, Relation::Slope, span, &tol, &mut out);
+                pair_runs(near, far, Relation::Slope, span, &tol, &mut out).expect("resolved");
                 out
             })
         });

@@ -1,8 +1,8 @@
 //! The whole analysis of a part, the pipeline run from its hull to its transfer
 //! functions: what `graspfn analyze` prints and what plans are made from.
 
-use crate::error::{NoPlan, PartError};
-use crate::extrema::{self, AnalysisError, Extrema};
+use crate::error::{Error, NoPlan, PartError};
+use crate::extrema::{self, Extrema};
 use crate::geom::{self, Point};
 use crate::hull::feature::Hull;
 use crate::part::boundary::Part;
@@ -37,17 +37,6 @@ pub struct Analysis {
     pub push: Transfer,
     /// The push-grasp function.
     pub push_grasp: Transfer,
-}
-
-/// Why a part could not be analysed.
-#[derive(Clone, Debug, thiserror::Error, PartialEq, Eq)]
-pub enum Error {
-    /// The part is not valid (bad input).
-    #[error(transparent)]
-    Part(#[from] PartError),
-    /// The computation broke down.
-    #[error("analysis failed: {0}")]
-    Analysis(#[from] AnalysisError),
 }
 
 /// Analyses a validated part.

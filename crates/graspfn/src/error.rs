@@ -1,4 +1,5 @@
-//! Errors that name the place in the input where something is wrong.
+//! Errors: those that name the place in the input where something is wrong, and those
+//! of an analysis that cannot answer to the promised precision.
 
 use thiserror::Error;
 
@@ -40,4 +41,22 @@ pub struct ReadError {
 pub struct NoPlan {
     /// The reason, for people.
     pub reason: String,
+}
+
+/// A computation that cannot give its answer to the promised precision (a function
+/// flat to rounding where its extrema must be located, say), or a numerical breakdown:
+/// the part is refused rather than answered wrongly.
+#[derive(Clone, Debug, Error, PartialEq, Eq)]
+#[error("{0}")]
+pub struct AnalysisError(pub String);
+
+/// Why a part could not be analysed.
+#[derive(Clone, Debug, thiserror::Error, PartialEq, Eq)]
+pub enum Error {
+    /// The part is not valid (bad input).
+    #[error(transparent)]
+    Part(#[from] PartError),
+    /// The computation broke down.
+    #[error("analysis failed: {0}")]
+    Analysis(#[from] AnalysisError),
 }

@@ -52,9 +52,9 @@ pub mod report;
 pub mod tolerance;
 pub mod transfer;
 
-pub use analysis::{analyze, Analysis, Error};
-pub use error::{NoPlan, PartError, ReadError};
-pub use extrema::{AnalysisError, Extrema};
+pub use analysis::{analyze, Analysis};
+pub use error::{AnalysisError, Error, NoPlan, PartError, ReadError};
+pub use extrema::Extrema;
 pub use geom::Point;
 pub use hull::Hull;
 pub use part::Part;

@@ -316,7 +316,17 @@ fn unnormalised_weights_give_the_same_part() {
         let b = analyze(&part).expect("analysis");
         for (x, y) in [(&a.diameter, &b.diameter), (&a.radius, &b.radius)] {
             assert_eq!(x.extrema.len(), y.extrema.len(), "w {w}");
-            for (e, f) in x.extrema.iter().zip(&y.extrema) {
+            // The lists are circular: an extremum at 0 may come out a rounding error
+            // below the period, and be sorted last.
+            for e in &x.extrema {
+                let f = y
+                    .extrema
+                    .iter()
+                    .min_by(|f, g| {
+                        angle_dist(e.angle, f.angle, x.period)
+                            .total_cmp(&angle_dist(e.angle, g.angle, x.period))
+                    })
+                    .expect("extrema");
                 assert_eq!(e.kind, f.kind, "w {w}");
                 assert!(
                     angle_dist(e.angle, f.angle, x.period) < 1e-9,

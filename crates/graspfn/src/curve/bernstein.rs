@@ -50,10 +50,18 @@ impl Bernstein {
         self.c.len().saturating_sub(1)
     }
 
-    /// `p(t)` by de Casteljau's algorithm.
+    /// `p(t)` by de Casteljau's algorithm (on the stack for the degrees graspfn uses).
     pub fn eval(&self, t: f64) -> f64 {
-        let mut b = self.c.clone();
-        let n = b.len();
+        let n = self.c.len();
+        let mut buf = [0.0f64; 48];
+        let mut heap;
+        let b: &mut [f64] = if n <= buf.len() {
+            buf[..n].copy_from_slice(&self.c);
+            &mut buf[..n]
+        } else {
+            heap = self.c.clone();
+            &mut heap
+        };
         let s = 1.0 - t;
         for r in 1..n {
             for i in 0..n - r {
@@ -223,6 +231,61 @@ impl Bernstein {
         }
         out.retain(|&t| t > 0.0 && t < 1.0);
         Roots::Some(out)
+    }
+}
+
+impl Bernstein {
+    /// The roots in `(0, 1)` where the polynomial changes sign, certified: the
+    /// polynomial, its coefficients known to within `eps`, has opposite signs beyond its
+    /// error on either side of each root returned. A root of even multiplicity, or a
+    /// cluster of roots that leaves the sign as it was (a double root of the curvature
+    /// where two control points coincide, say), is not a sign change and is not returned.
+    pub fn sign_changes(&self, eps: f64) -> Vec<f64> {
+        let Roots::Some(roots) = self.roots(eps) else {
+            return Vec::new();
+        };
+        // What an evaluation may be off by: the coefficients' error, and de Casteljau's
+        // rounding (each level a convex combination).
+        let err = eps + error_bound(self.max_abs(), self.degree());
+        let sign = |t: f64| {
+            let v = self.eval(t);
+            if v > err {
+                1
+            } else if v < -err {
+                -1
+            } else {
+                0
+            }
+        };
+        let mut out = Vec::with_capacity(roots.len());
+        for (i, &r) in roots.iter().enumerate() {
+            // Look aside, never past half the way to a neighbouring root or an end.
+            let left_room = 0.5 * (r - if i > 0 { roots[i - 1] } else { 0.0 });
+            let right_room = 0.5
+                * (if i + 1 < roots.len() {
+                    roots[i + 1]
+                } else {
+                    1.0
+                } - r);
+            let mut d = 1e-12f64;
+            let (mut sl, mut sr) = (0, 0);
+            while d <= left_room.max(right_room) {
+                if sl == 0 && d <= left_room {
+                    sl = sign(r - d);
+                }
+                if sr == 0 && d <= right_room {
+                    sr = sign(r + d);
+                }
+                if sl != 0 && sr != 0 {
+                    break;
+                }
+                d *= 4.0;
+            }
+            if sl != 0 && sr != 0 && sl != sr {
+                out.push(r);
+            }
+        }
+        out
     }
 }
 

@@ -161,6 +161,19 @@ impl RationalBezier {
         a.sub(&b).add(&c)
     }
 
+    /// `det(H, H', H'') = W³ (P' × P'')` for every curve, polynomial or not: the
+    /// curvature polynomial with its magnitude (which [`Self::curvature_polynomial`]
+    /// gives up for polynomial curves, for a lower degree).
+    pub fn rational_curvature_polynomial(&self) -> Bernstein {
+        let [x, y, w] = self.coordinates();
+        let (x1, y1, w1) = (x.derivative(), y.derivative(), w.derivative());
+        let (x2, y2, w2) = (x1.derivative(), y1.derivative(), w1.derivative());
+        let a = x.mul(&y1.mul(&w2).sub(&w1.mul(&y2)));
+        let b = y.mul(&x1.mul(&w2).sub(&w1.mul(&x2)));
+        let c = w.mul(&x1.mul(&y2).sub(&y1.mul(&x2)));
+        a.sub(&b).add(&c)
+    }
+
     /// The same curve moved by `v` (exact in exact arithmetic: `(X + vₓW, Y + v_yW, W)`).
     pub fn translated(&self, v: Vec2) -> RationalBezier {
         RationalBezier {

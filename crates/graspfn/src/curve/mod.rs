@@ -14,12 +14,16 @@
 //! | [`bezier`] | rational Bézier geometry in homogeneous form |
 //! | [`rect`] | boxes that enclose curves, with certified products |
 //! | [`bernstein`] | polynomials in Bernstein form and their certified real roots |
+//! | [`dd`] | double-double arithmetic for the evaluations doubles cannot decide |
 //! | [`quadrature`] | Gauss–Legendre and adaptive quadrature over a parameter |
 //! | [`piece`] | arcs cut into small convex or concave pieces |
+//! | [`convex`] | a convex arc of the hull and its certified support queries |
 
 pub mod arc;
 pub mod bernstein;
 pub mod bezier;
+pub mod convex;
+pub mod dd;
 pub mod piece;
 pub mod quadrature;
 pub mod rect;

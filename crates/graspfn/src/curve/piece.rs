@@ -15,7 +15,6 @@
 
 use crate::curve::arc::{Arc, ArcOrigin, RationalBezier};
 use crate::curve::bernstein::{error_bound, Bernstein, Roots};
-use crate::curve::rect::Rect;
 use crate::error::PartError;
 use crate::geom::{Point, Vec2};
 
@@ -106,77 +105,6 @@ pub struct CurvePiece {
     pub bend: Bend,
     /// Where it came from.
     pub source: Source,
-}
-
-/// A convex curved edge of the hull: a small, strictly convex piece, counterclockwise,
-/// with its hodograph numerator cached (the root isolation uses it on every sub-interval).
-#[derive(Clone, Debug, PartialEq)]
-pub struct ConvexArc {
-    /// The curve.
-    pub bez: RationalBezier,
-    /// `N = (X'W − XW', Y'W − YW')`.
-    pub hodo: [Bernstein; 2],
-    /// The circle it lies on, when known exactly.
-    pub circle: Option<Circle>,
-    /// Where it came from.
-    pub source: Source,
-    /// A box that holds the arc (its control points').
-    pub bbox: Rect,
-}
-
-impl ConvexArc {
-    /// A convex arc from a convex piece.
-    pub fn new(bez: RationalBezier, circle: Option<Circle>, source: Source) -> Self {
-        let hodo = bez.hodograph();
-        let bbox = bez
-            .control_box()
-            .inflate(256.0 * f64::EPSILON * bez.scale());
-        ConvexArc {
-            bez,
-            hodo,
-            circle,
-            source,
-            bbox,
-        }
-    }
-
-    /// The arc over `[a, b]` of its parameter.
-    pub fn sub(&self, a: f64, b: f64) -> ConvexArc {
-        let source = match self.source.map {
-            ParamMap::Affine { s0, s1 } => Source {
-                map: ParamMap::Affine {
-                    s0: s0 + (s1 - s0) * a,
-                    s1: s0 + (s1 - s0) * b,
-                },
-                ..self.source
-            },
-            ParamMap::Angle { .. } => self.source,
-        };
-        ConvexArc::new(self.bez.sub(a, b), self.circle, source)
-    }
-
-    /// The point and tangent direction at `t`.
-    pub fn point_tangent(&self, t: f64) -> (Point, Vec2) {
-        self.bez.point_tangent(t)
-    }
-
-    /// The parameter where the tangent points along `dir` (clamped to the ends).
-    pub fn t_at(&self, dir: Vec2) -> f64 {
-        self.bez.t_at_tangent(dir)
-    }
-
-    /// The unit tangent at the start and at the end.
-    pub fn end_tangents(&self) -> (Vec2, Vec2) {
-        let a = self.bez.end_tangent(false);
-        let b = self.bez.end_tangent(true);
-        (a / a.hypot(), b / b.hypot())
-    }
-
-    /// The file's parameter at `t`.
-    pub fn file_param(&self, t: f64) -> f64 {
-        let p = self.bez.point(t);
-        self.source.file_param(t, p)
-    }
 }
 
 /// A piece of the boundary.
@@ -332,8 +260,11 @@ impl Sizes {
     }
 }
 
-/// The parameters in `(0, 1)` where a Bézier piece must be cut: horizontal and vertical
-/// tangents, and changes of the curvature's sign.
+/// The parameters in `(0, 1)` where a Bézier piece must be cut: where the tangent crosses
+/// the horizontal or the vertical, and where the curvature changes sign. Only sign
+/// changes count: where two control points coincide the hodograph vanishes at the end
+/// and the curvature has a double root there, which bends nothing (cutting there made a
+/// piece of 1e-11 of the part's size).
 fn cut_parameters(b: &RationalBezier) -> Vec<f64> {
     let (b, sz) = local_frame(b);
     let [nx, ny] = b.hodograph();
@@ -341,9 +272,7 @@ fn cut_parameters(b: &RationalBezier) -> Vec<f64> {
     let (eh, ek) = (sz.hodograph(), sz.curvature());
     let mut cuts = Vec::new();
     for (p, eps) in [(&nx, eh), (&ny, eh), (&k, ek)] {
-        if let Roots::Some(r) = p.roots(eps) {
-            cuts.extend(r);
-        }
+        cuts.extend(p.sign_changes(eps));
     }
     cuts.sort_by(f64::total_cmp);
     cuts.dedup_by(|a, b| (*a - *b).abs() < 1e-12);

@@ -1,6 +1,7 @@
 //! What the extrema stage gives: extrema of the diameter or radius function with their
 //! contacts, ramps, and the sign runs of the derivative.
 
+pub use crate::error::AnalysisError;
 use crate::geom::Point;
 use crate::hull::feature::Feature;
 use crate::pair::run::Run;
@@ -117,8 +118,3 @@ pub struct Extrema {
     /// extrema and ramps.
     pub symmetry: f64,
 }
-
-/// Failure of the analysis that only a numerical breakdown could cause.
-#[derive(Clone, Debug, thiserror::Error, PartialEq, Eq)]
-#[error("{0}")]
-pub struct AnalysisError(pub String);

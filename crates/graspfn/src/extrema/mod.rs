@@ -46,7 +46,9 @@ pub use extremum::{AnalysisError, Contact, ContactKind, Extrema, Extremum, Kind,
 use crate::geom::{dir, jaw_of_normal, normal_of_jaw, wrap, Point, HALF_TURN, TURN};
 use crate::hull::antipodal::{central_pieces, for_each_antipodal_piece};
 use crate::hull::feature::Hull;
+use crate::pair::arc_arc::ANGLE_PRECISION;
 use crate::pair::run::{drop_slivers, run_end};
+use crate::pair::Unresolved;
 use crate::tolerance::Tolerance;
 use contact::contact_at;
 use sign::piece_runs;
@@ -55,9 +57,15 @@ use symmetry::symmetry_of;
 /// The extrema of the diameter function of `hull`.
 pub fn diameter_extrema(hull: &Hull, tol: &Tolerance) -> Result<Extrema, AnalysisError> {
     let mut runs = Vec::with_capacity(64);
+    let mut failed = None;
     for_each_antipodal_piece(hull, tol.angle, |p| {
-        piece_runs(hull, Which::Diameter, &p, tol, &mut runs)
+        if failed.is_none() {
+            failed = piece_runs(hull, Which::Diameter, &p, tol, &mut runs).err();
+        }
     });
+    if let Some(u) = failed {
+        return Err(unresolved(Which::Diameter, &u));
+    }
     extrema_of(hull, Which::Diameter, runs, tol)
 }
 
@@ -70,9 +78,28 @@ pub fn radius_extrema(
     let which = Which::Radius(center);
     let mut runs = Vec::with_capacity(64);
     for p in central_pieces(hull, tol.angle) {
-        piece_runs(hull, which, &p, tol, &mut runs);
+        piece_runs(hull, which, &p, tol, &mut runs).map_err(|u| unresolved(which, &u))?;
     }
     extrema_of(hull, which, runs, tol)
+}
+
+/// The refusal of a part whose function rounding keeps from being resolved.
+fn unresolved(which: Which, u: &Unresolved) -> AnalysisError {
+    let name = match which {
+        Which::Diameter => "diameter",
+        Which::Radius(_) => "radius",
+    };
+    let period = match which {
+        Which::Diameter => HALF_TURN,
+        Which::Radius(_) => TURN,
+    };
+    AnalysisError(format!(
+        "the {name} function is flat to rounding near θ = {:.6}°: double precision cannot \
+         locate its extremum there to {:.0e}° (the interval it leaves is {:.1e}° wide)",
+        wrap(jaw_of_normal(u.at), period).to_degrees(),
+        ANGLE_PRECISION.to_degrees(),
+        u.width.to_degrees()
+    ))
 }
 
 /// `d(θ)` by the support function.

@@ -6,9 +6,9 @@ use crate::extrema::extremum::Which;
 use crate::geom::{Point, Vec2};
 use crate::hull::antipodal::{Opposite, Piece};
 use crate::hull::feature::{Edge, Feature, Hull};
-use crate::pair::pair_runs;
 use crate::pair::run::{push_run, Run};
 use crate::pair::span::{quick_sign, Relation, Span, Support};
+use crate::pair::{pair_runs, Unresolved};
 use crate::tolerance::Tolerance;
 
 /// The support of feature `f` over a piece whose ends have the tangents `lo_t`, `hi_t`
@@ -48,7 +48,13 @@ fn feature_box(hull: &Hull, f: usize) -> (Rect, bool) {
 }
 
 /// The sign runs of the derivative over one piece.
-pub fn piece_runs(hull: &Hull, which: Which, p: &Piece, tol: &Tolerance, out: &mut Vec<Run>) {
+pub fn piece_runs(
+    hull: &Hull,
+    which: Which,
+    p: &Piece,
+    tol: &Tolerance,
+    out: &mut Vec<Run>,
+) -> Result<(), Unresolved> {
     let span = Span {
         lo: p.lo,
         hi: p.hi,
@@ -65,7 +71,7 @@ pub fn piece_runs(hull: &Hull, which: Which, p: &Piece, tol: &Tolerance, out: &m
     };
     if !near_curved && !far_curved {
         let (a, b) = (nb.lo, fb.lo);
-        pair_runs(
+        return pair_runs(
             Support::Point(a),
             Support::Point(b),
             Relation::Slope,
@@ -73,11 +79,10 @@ pub fn piece_runs(hull: &Hull, which: Which, p: &Piece, tol: &Tolerance, out: &m
             tol,
             out,
         );
-        return;
     }
     if let Some(s) = quick_sign(nb, fb, &span, Relation::Slope) {
         push_run(out, p.lo, s);
-        return;
+        return Ok(());
     }
     let near = support_of(hull, p.near, p.lo_tangent, p.hi_tangent);
     let far = match (which, p.far) {
@@ -87,5 +92,5 @@ pub fn piece_runs(hull: &Hull, which: Which, p: &Piece, tol: &Tolerance, out: &m
         }
         (Which::Diameter, Opposite::Center) => Support::Point(Point::ZERO),
     };
-    pair_runs(near, far, Relation::Slope, &span, tol, out);
+    pair_runs(near, far, Relation::Slope, &span, tol, out)
 }

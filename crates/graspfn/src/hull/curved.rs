@@ -18,7 +18,8 @@
 //! pairwise (divide and conquer). A boundary that is one convex run, the common case of
 //! a convex curved part, is its own hull and costs one linear pass.
 
-use crate::curve::piece::{Bend, ConvexArc, Piece};
+use crate::curve::convex::ConvexArc;
+use crate::curve::piece::{Bend, Piece};
 use crate::curve::rect::Rect;
 use crate::geom::{dir_deriv, lift_into, orient, Point, Vec2, TURN};
 use crate::hull::feature::{Edge, Hull, Normals};
@@ -33,8 +34,8 @@ use std::f64::consts::FRAC_PI_2;
 pub enum HEdge {
     /// A straight edge.
     Seg(Point, Point),
-    /// A convex arc.
-    Arc(ConvexArc),
+    /// A convex arc (boxed: a chain is mostly segments).
+    Arc(Box<ConvexArc>),
 }
 
 impl HEdge {
@@ -266,7 +267,11 @@ fn merge(a: &Chain, b: &Chain, tol: &Tolerance) -> Chain {
             } else {
                 let sa = support(a, &fa[ia], cur_t, next_t);
                 let sb = support(b, &fb[ib], cur_t, next_t);
-                pair_runs(sa, sb, Relation::Value, &span, tol, &mut runs);
+                // Where the two support functions agree to rounding over a stretch (one
+                // arc given twice), either is the hull's: the tie goes to the first.
+                if let Err(u) = pair_runs(sa, sb, Relation::Value, &span, tol, &mut runs) {
+                    push_run(&mut runs, u.at, 1);
+                }
             }
         }
         if next > cur {
@@ -345,7 +350,7 @@ fn emit_range(c: &Chain, fs: &[Feat], lo: f64, hi: f64, tol: &Tolerance, out: &m
                     let t0 = if x <= flo { 0.0 } else { a.t_at(dir_deriv(x)) };
                     let t1 = if y >= fhi { 1.0 } else { a.t_at(dir_deriv(y)) };
                     if t1 > t0 {
-                        out.push(HEdge::Arc(a.sub(t0, t1)));
+                        out.push(HEdge::Arc(Box::new(a.sub(t0, t1))));
                     }
                 }
             }
@@ -362,6 +367,9 @@ fn emit_range(c: &Chain, fs: &[Feat], lo: f64, hi: f64, tol: &Tolerance, out: &m
 /// Drops zero-length segments, merges collinear ones, snaps segment ends to their
 /// neighbours.
 fn clean(edges: Vec<HEdge>, tol: &Tolerance) -> Chain {
+    // Where the chain is, even if every edge is too short to keep (a run of slivers
+    // between two concave arcs is then a point of the hull, never the origin).
+    let at = edges.first().map(HEdge::start);
     let mut out: Vec<HEdge> = Vec::with_capacity(edges.len());
     for e in edges {
         if let HEdge::Seg(a, b) = e {
@@ -391,7 +399,7 @@ fn clean(edges: Vec<HEdge>, tol: &Tolerance) -> Chain {
             break;
         }
     }
-    let point = out.first().map_or(Point::ZERO, HEdge::start);
+    let point = out.first().map(HEdge::start).or(at).unwrap_or(Point::ZERO);
     let n = out.len();
     for i in 0..n {
         let prev_end = out[(i + n - 1) % n].end();
@@ -426,7 +434,9 @@ pub fn curved_hull(pieces: &[Piece], tol: &Tolerance) -> Hull {
     let hedge = |p: &Piece| -> HEdge {
         match p {
             Piece::Segment { from, to, .. } => HEdge::Seg(*from, *to),
-            Piece::Curve(c) => HEdge::Arc(ConvexArc::new(c.bez.clone(), c.circle, c.source)),
+            Piece::Curve(c) => {
+                HEdge::Arc(Box::new(ConvexArc::new(c.bez.clone(), c.circle, c.source)))
+            }
         }
     };
     let corner = |i: usize| -> f64 {
@@ -559,7 +569,7 @@ fn hull_of_chain(c: &Chain) -> Hull {
         .iter()
         .map(|e| match e {
             HEdge::Seg(..) => Edge::Segment,
-            HEdge::Arc(a) => Edge::Arc(Box::new(a.clone())),
+            HEdge::Arc(a) => Edge::Arc(a.clone()),
         })
         .collect();
     let vertices: Vec<Point> = c.edges.iter().map(HEdge::start).collect();

@@ -9,7 +9,7 @@
 //! two where a range has zero width (a straight edge, or a vertex where arcs meet
 //! tangentially).
 
-use crate::curve::piece::ConvexArc;
+use crate::curve::convex::ConvexArc;
 use crate::curve::quadrature::arc_length;
 use crate::geom::{angle_of, lift_into, Point, Vec2, TURN};
 use std::f64::consts::{FRAC_PI_2, PI};

@@ -2,7 +2,7 @@
 //! one polynomial in the arc's parameter, isolated by Bernstein subdivision.
 
 use crate::curve::bernstein::{error_bound, Roots};
-use crate::curve::piece::ConvexArc;
+use crate::curve::convex::ConvexArc;
 use crate::geom::{angle_of, lift_into, Point, HALF_TURN, TURN};
 use crate::pair::run::{emit, push_run, Run};
 use crate::pair::span::{Relation, Span};

@@ -42,12 +42,14 @@ pub mod run;
 pub mod span;
 pub mod vertex;
 
+pub use arc_arc::Unresolved;
 pub use run::{drop_slivers, push_run, run_end, Run};
 pub use span::{quick_sign, Relation, Span, Support};
 
 use crate::tolerance::Tolerance;
 
-/// Appends the sign runs of the pair function over the span.
+/// Appends the sign runs of the pair function over the span; refuses (an
+/// [`Unresolved`] error) where rounding keeps a root from its promised precision.
 pub fn pair_runs(
     a: Support,
     b: Support,
@@ -55,17 +57,22 @@ pub fn pair_runs(
     span: &Span,
     tol: &Tolerance,
     out: &mut Vec<Run>,
-) {
+) -> Result<(), Unresolved> {
     match (a, b) {
-        (Support::Point(p), Support::Point(q)) => match rel {
-            Relation::Slope => vertex::point_slope(p - q, span, tol.angle, out),
-            Relation::Value => vertex::point_value(p - q, span, tol.angle, out),
-        },
+        (Support::Point(p), Support::Point(q)) => {
+            match rel {
+                Relation::Slope => vertex::point_slope(p - q, span, tol.angle, out),
+                Relation::Value => vertex::point_value(p - q, span, tol.angle, out),
+            }
+            Ok(())
+        }
         (Support::Arc { arc, t0, t1 }, Support::Point(q)) => {
-            arc_vertex::arc_point(arc, t0, t1, q, rel, true, span, tol, out)
+            arc_vertex::arc_point(arc, t0, t1, q, rel, true, span, tol, out);
+            Ok(())
         }
         (Support::Point(p), Support::Arc { arc, t0, t1 }) => {
-            arc_vertex::arc_point(arc, t0, t1, p, rel, false, span, tol, out)
+            arc_vertex::arc_point(arc, t0, t1, p, rel, false, span, tol, out);
+            Ok(())
         }
         (
             Support::Arc {

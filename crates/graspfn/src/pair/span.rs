@@ -1,7 +1,7 @@
 //! What a pair function is evaluated on: the supporting features, the relation, and the
 //! interval of normal angles, with the box test that settles most pairs at once.
 
-use crate::curve::piece::ConvexArc;
+use crate::curve::convex::ConvexArc;
 use crate::curve::rect::Rect;
 use crate::geom::{dir, Point, Vec2, TURN};
 use std::f64::consts::FRAC_PI_2;
