@@ -4,8 +4,10 @@
 use crate::error::{Error, NoPlan, PartError};
 use crate::extrema::{self, Extrema};
 use crate::geom::{self, Point};
+use crate::hull::feature::Edge;
 use crate::hull::feature::Hull;
 use crate::part::boundary::Part;
+use crate::part::frame::Frame;
 use crate::part::mass;
 use crate::plan::{self, Plan, PlanKind};
 use crate::tolerance::Tolerance;
@@ -37,66 +39,148 @@ pub struct Analysis {
     pub push: Transfer,
     /// The push-grasp function.
     pub push_grasp: Transfer,
+    /// The part's own frame, in which everything above was computed before its points
+    /// and lengths were mapped back into the file's frame.
+    pub frame: Frame,
+    /// The hull in the part's own frame, for evaluating `d` and `r` without the
+    /// cancellation of coordinates far from the origin (none where that frame is the
+    /// file's).
+    local_hull: Option<Hull>,
 }
 
-/// Analyses a validated part.
+/// Analyses a validated part: in its own frame ([`Frame`]), whatever its position and
+/// size, the results mapped back into the file's frame.
 pub fn analyze(part: &Part) -> Result<Analysis, Error> {
-    let tol = part.tolerance;
-    let hull = Hull::of_part(part)?;
-    let (area, centroid) = mass::region_moments(part);
-    let center_of_mass = part.center_of_mass.unwrap_or(centroid);
+    let frame = part.own_frame();
+    let moved;
+    let local = if frame == Frame::IDENTITY {
+        part
+    } else {
+        moved = part.in_frame(&frame);
+        &moved
+    };
+    let tol = local.tolerance;
+    let hull = Hull::of_part(local)?;
+    let (area, centroid) = mass::region_moments(local);
+    let center_of_mass = local.center_of_mass.unwrap_or(centroid);
     let outside = || -> Error {
+        let c = frame.to_file(center_of_mass);
         PartError::new(
             "center_of_mass",
             format!(
                 "({}, {}) is not inside the part's convex hull, so pushing is undefined",
-                center_of_mass.x, center_of_mass.y
+                c.x, c.y
             ),
         )
         .into()
     };
-    if !strictly_inside(&hull, center_of_mass, &tol) {
+    if !strictly_inside(&hull, center_of_mass) {
         return Err(outside());
     }
     let diameter = extrema::diameter_extrema(&hull, &tol)?;
     let radius = extrema::radius_extrema(&hull, center_of_mass, &tol)?;
     // Inside the hull exactly when the radius is positive everywhere: its minima (and
-    // ramps) decide it, also where a curved edge passes near the point.
+    // ramps) decide it, also where a curved edge passes near the point; each is
+    // certified positive when it exceeds the rounding of the support values.
     let lowest = radius
         .extrema
         .iter()
         .map(|e| e.value)
         .chain(radius.ramps.iter().map(|r| r.value))
         .fold(f64::INFINITY, f64::min);
-    if lowest <= tol.join {
+    if lowest <= tol.point {
         return Err(outside());
     }
     let squeeze = Transfer::from_extrema(TransferKind::Squeeze, &diameter);
     let push = Transfer::from_extrema(TransferKind::Push, &radius);
     let push_grasp = Transfer::push_grasp(&push, &squeeze);
+    let (hull, local_hull) = if frame == Frame::IDENTITY {
+        (hull, None)
+    } else {
+        (hull_to_file(&hull, &frame), Some(hull))
+    };
     Ok(Analysis {
         name: part.name.clone(),
         units: part.units.clone(),
-        center_of_mass,
-        area,
+        center_of_mass: frame.to_file(center_of_mass),
+        area: frame.area_to_file(area),
         hull,
-        tolerance: tol,
-        diameter,
-        radius,
+        tolerance: part.tolerance,
+        diameter: extrema_to_file(diameter, &frame),
+        radius: extrema_to_file(radius, &frame),
         squeeze,
         push,
         push_grasp,
+        frame,
+        local_hull,
     })
 }
 
-/// Is `p` inside every supporting line of the hull where a feature's normal range
-/// starts, by more than the join tolerance? (For a polygon: every edge line.)
-fn strictly_inside(hull: &Hull, p: Point, tol: &Tolerance) -> bool {
+/// The hull mapped back into the file's frame (its normals are the same).
+fn hull_to_file(hull: &Hull, frame: &Frame) -> Hull {
+    Hull {
+        vertices: hull.vertices.iter().map(|&p| frame.to_file(p)).collect(),
+        edges: hull
+            .edges
+            .iter()
+            .map(|e| match e {
+                Edge::Segment => Edge::Segment,
+                Edge::Arc(a) => Edge::Arc(Box::new(crate::curve::convex::ConvexArc::new(
+                    frame.bezier_to_file(&a.bez),
+                    a.circle.map(|c| crate::curve::piece::Circle {
+                        center: frame.to_file(c.center),
+                        radius: frame.length_to_file(c.radius),
+                    }),
+                    a.source,
+                ))),
+            })
+            .collect(),
+        breaks: hull.breaks.clone(),
+        tangents: hull.tangents.clone(),
+    }
+}
+
+/// Extrema mapped back into the file's frame: values, contact points, the center.
+fn extrema_to_file(mut e: Extrema, frame: &Frame) -> Extrema {
+    if let extrema::Which::Radius(c) = e.which {
+        e.which = extrema::Which::Radius(frame.to_file(c));
+    }
+    for x in &mut e.extrema {
+        x.value = frame.length_to_file(x.value);
+        for p in &mut x.contact.points {
+            *p = frame.to_file(*p);
+        }
+    }
+    for r in &mut e.ramps {
+        r.value = frame.length_to_file(r.value);
+    }
+    e
+}
+
+/// Is `p` strictly inside the hull? For a polygon, by the exact orientation of `p`
+/// against every edge; for a curved hull, also against the supporting line where each
+/// feature's normal range starts, by more than the rounding of a support value (the
+/// radius function's minima then decide where a curved edge passes near `p`).
+fn strictly_inside(hull: &Hull, p: Point) -> bool {
+    let n = hull.len();
+    let curved = hull.edges.iter().any(|e| matches!(e, Edge::Arc(_)));
+    if !curved {
+        return (0..n).all(|i| {
+            let (a, b) = hull.edge_ends(i);
+            geom::orient(a, b, p) > 0.0
+        });
+    }
+    let scale = hull
+        .vertices
+        .iter()
+        .map(|q| q.x.abs().max(q.y.abs()))
+        .fold(p.x.abs().max(p.y.abs()), f64::max);
+    let err = 64.0 * f64::EPSILON * scale;
     (0..hull.feature_count()).all(|f| {
         // The outward normal at breaks[f] is the tangent there turned clockwise.
         let t = hull.tangents[f];
         let q = hull.support_point(f, hull.breaks[f]);
-        (q - p).dot(geom::Vec2::new(t.y, -t.x)) > tol.join
+        (q - p).dot(geom::Vec2::new(t.y, -t.x)) > err
     })
 }
 
@@ -117,11 +201,15 @@ impl Analysis {
 
     /// `d(θ)` (θ in radians).
     pub fn diameter_at(&self, theta: f64) -> f64 {
-        extrema::diameter_at(&self.hull, theta)
+        let hull = self.local_hull.as_ref().unwrap_or(&self.hull);
+        self.frame.length_to_file(extrema::diameter_at(hull, theta))
     }
 
     /// `r(θ)` about the center of mass (θ in radians).
     pub fn radius_at(&self, theta: f64) -> f64 {
-        extrema::radius_at(&self.hull, self.center_of_mass, theta)
+        let hull = self.local_hull.as_ref().unwrap_or(&self.hull);
+        let c = self.frame.to_local(self.center_of_mass);
+        self.frame
+            .length_to_file(extrema::radius_at(hull, c, theta))
     }
 }

@@ -108,14 +108,36 @@ pub fn deg(x: f64) -> f64 {
 /// The sign of the exact orientation determinant of `a, b, c`: positive when they turn
 /// counterclockwise, zero exactly when they are collinear (Shewchuk's adaptive predicate
 /// from the `robust` crate; floating point alone can flip this sign).
+///
+/// Points of a tiny part (`10⁻³⁰⁰`) are first scaled by an exact power of two: the
+/// predicate's products would underflow and call them collinear.
 #[inline]
 pub fn orient(a: Point, b: Point, c: Point) -> f64 {
+    let m =
+        a.x.abs()
+            .max(a.y.abs())
+            .max(b.x.abs())
+            .max(b.y.abs())
+            .max(c.x.abs())
+            .max(c.y.abs());
+    if m < TINY && m > 0.0 {
+        let s = 2f64.powi(-m.log2().floor() as i32);
+        let f = |p: Point| robust::Coord {
+            x: p.x * s,
+            y: p.y * s,
+        };
+        return robust::orient2d(f(a), f(b), f(c));
+    }
     robust::orient2d(
         robust::Coord { x: a.x, y: a.y },
         robust::Coord { x: b.x, y: b.y },
         robust::Coord { x: c.x, y: c.y },
     )
 }
+
+/// Coordinates below this are scaled before the exact predicate (`2⁻⁴⁸⁰`: its products
+/// stay far from underflow).
+const TINY: f64 = 3.2e-145;
 
 /// Half a turn, re-exported for readability at call sites.
 pub const HALF_TURN: f64 = PI;
@@ -168,5 +190,14 @@ mod tests {
         let c = Point::new(24.0, 24.0 + 2f64.powi(-48));
         assert!(orient(a, b, c) > 0.0);
         assert_eq!(orient(a, b, Point::new(24.0, 24.0)), 0.0);
+        // A triangle of 10⁻³⁰⁰: its products underflow unless scaled.
+        let t = 1e-300;
+        assert!(
+            orient(
+                Point::ZERO,
+                Point::new(3.0 * t, 0.0),
+                Point::new(t, 2.0 * t)
+            ) > 0.0
+        );
     }
 }

@@ -10,6 +10,7 @@
 //! | `area` | signed area under which a boundary encloses nothing | `1e-12 · size²` |
 //! | `angle` | normal angles closer than this are one angle (parallel edges, events that coincide) | `1e-12` rad |
 //! | `value` | diameters or radii closer than this are equal (symmetry, ramps) | `1e-9 · size` |
+//! | `point` | the rounding of a point or a support value: a length above it is certainly positive | `256 ε · size` |
 //! | `sliver` | sign runs narrower than this are rounding noise and are dropped | `1e-9` rad |
 //!
 //! `size` is the diagonal of the part's bounding box, so that scaling a part scales every
@@ -28,6 +29,10 @@ pub struct Tolerance {
     pub angle: f64,
     /// Lengths (diameters, radii) closer than this are equal.
     pub value: f64,
+    /// The rounding of a point or a support value computed from the part's coordinates:
+    /// a length is certainly positive when it exceeds this (a thin part's width, `10⁻⁹`
+    /// of its length, is far above it; `join` is not).
+    pub point: f64,
     /// Sign runs (of `d'`, `r'`, or of the difference of two support functions)
     /// narrower than this, in radians, are rounding noise. Two neighbouring pieces of a
     /// long curved boundary each decide the sign near a shared root with their own
@@ -48,6 +53,13 @@ pub const AREA_REL: f64 = 1e-12;
 pub const ANGLE: f64 = 1e-12;
 /// Relative value tolerance.
 pub const VALUE_REL: f64 = 1e-9;
+/// Relative rounding of points and support values (of `size`).
+pub const POINT_REL: f64 = 256.0 * f64::EPSILON;
+/// Angles that agree to this are the same when a symmetry is judged (radians): the
+/// extrema of a part drawn at `10⁷` with its coordinates rounded to doubles (or of a
+/// circle of 64 cubic arcs) repeat to a few `1e-9` rad; the plans made under such a
+/// symmetry lose that much of their margin (`Transfer::symmetry_error`).
+pub const SYMMETRY: f64 = 1e-8;
 /// Sliver width of sign runs, radians.
 pub const SLIVER: f64 = 1e-9;
 
@@ -65,6 +77,7 @@ impl Tolerance {
             area: AREA_REL * size * size,
             angle: ANGLE,
             value: VALUE_REL * size,
+            point: POINT_REL * size,
             sliver: SLIVER,
         }
     }

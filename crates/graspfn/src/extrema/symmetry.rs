@@ -3,10 +3,7 @@
 
 use crate::extrema::extremum::{Extremum, Ramp};
 use crate::geom::{angle_close, cyclic_symmetry};
-use crate::tolerance::Tolerance;
-
-/// Angles closer than this are the same when symmetry is judged (radians).
-pub const SYMMETRY_ANGLE: f64 = 1e-9;
+use crate::tolerance::{Tolerance, SYMMETRY, VALUE_REL};
 
 /// The smallest `T = period/m` under which the extrema and ramps repeat.
 pub fn symmetry_of(extrema: &[Extremum], ramps: &[Ramp], period: f64, tol: &Tolerance) -> f64 {
@@ -14,16 +11,16 @@ pub fn symmetry_of(extrema: &[Extremum], ramps: &[Ramp], period: f64, tol: &Tole
     if k == 0 {
         return period;
     }
-    let vtol = tol
-        .value
-        .max(1e-12 * extrema.iter().map(|e| e.value.abs()).fold(0.0, f64::max));
+    // Values agree to their rounding and to 1e-9 of themselves (a thin part's widths,
+    // 1e-9 of its length, are told apart).
+    let same = |a: f64, b: f64| (a - b).abs() <= 8.0 * tol.point + VALUE_REL * a.abs().max(b.abs());
     cyclic_symmetry(k, period, |shift, t| {
         (0..k).all(|i| {
             let a = &extrema[i];
             let b = &extrema[(i + shift) % k];
             a.kind == b.kind
-                && (a.value - b.value).abs() <= vtol
-                && angle_close(b.angle, a.angle + t, period, SYMMETRY_ANGLE)
+                && same(a.value, b.value)
+                && angle_close(b.angle, a.angle + t, period, SYMMETRY)
         }) && ramps_repeat(ramps, t, period)
     })
 }
@@ -31,8 +28,8 @@ pub fn symmetry_of(extrema: &[Extremum], ramps: &[Ramp], period: f64, tol: &Tole
 fn ramps_repeat(ramps: &[Ramp], t: f64, period: f64) -> bool {
     ramps.iter().all(|r| {
         ramps.iter().any(|s| {
-            angle_close(s.from, r.from + t, period, SYMMETRY_ANGLE)
-                && angle_close(s.to, r.to + t, period, SYMMETRY_ANGLE)
+            angle_close(s.from, r.from + t, period, SYMMETRY)
+                && angle_close(s.to, r.to + t, period, SYMMETRY)
         })
     })
 }

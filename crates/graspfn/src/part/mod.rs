@@ -11,14 +11,17 @@
 //! | [`validate`] | [`Part::new`]: joining, orienting and checking the loops |
 //! | [`simple`] | the simplicity test (Shamos–Hoey sweep, exact predicates) |
 //! | [`flatten`] | curved loops flattened for the simplicity test |
+//! | [`frame`] | the part's own frame: moved to its middle, scaled to unit size |
 //! | [`mass`] | area and center of mass of the region, by Green's theorem |
 
 pub mod boundary;
 pub mod flatten;
+pub mod frame;
 pub mod mass;
 pub mod simple;
 pub mod validate;
 
 pub use boundary::{Loop, LoopInput, Part, ARC_LIMIT, COORDINATE_LIMIT};
 pub use flatten::inside_polygon;
+pub use frame::Frame;
 pub use mass::region_moments;

@@ -10,9 +10,13 @@ use crate::error::PartError;
 use crate::geom::{bounding_box, orient, polygon_area, Point};
 use crate::part::boundary::{Loop, LoopInput, Part, ARC_LIMIT, COORDINATE_LIMIT};
 use crate::part::flatten::{flatten_loop, inside_polygon, FLATNESS};
+use crate::part::frame::Frame;
 use crate::part::mass::loop_moments;
 use crate::part::simple::find_crossing_in;
 use crate::tolerance::Tolerance;
+
+/// Parts whose size is below this are validated scaled up by a power of two.
+const TINY_PART: f64 = 1e-100;
 
 /// Names a place within one boundary: `boundary arc 3`, `holes[0] vertex 2`, …
 #[derive(Clone, Copy, Debug)]
@@ -105,7 +109,48 @@ impl Part {
         }
 
         let (lo, hi) = bounding_box(loop_points(&outline));
-        let tolerance = Tolerance::for_size((hi - lo).hypot());
+        let size = (hi.x - lo.x).hypot(hi.y - lo.y);
+        // A tiny part (1e-300) is validated scaled by an exact power of two, so that no
+        // distance, area or predicate underflows, and scaled back.
+        if size > 0.0 && size < TINY_PART {
+            let k = -(size.log2().round() as i32);
+            let up = Frame {
+                origin: Point::ZERO,
+                scale: 2f64.powi(k),
+            };
+            let scaled = |l: LoopInput| match l {
+                LoopInput::Polygon(p) => {
+                    LoopInput::Polygon(p.iter().map(|&q| up.to_local(q)).collect())
+                }
+                LoopInput::Arcs(a) => LoopInput::Arcs(
+                    up.loop_to_local(&Loop {
+                        arcs: a,
+                        polygonal: false,
+                        origin: vec![],
+                    })
+                    .arcs,
+                ),
+            };
+            let part = Part::new(
+                name,
+                units,
+                scaled(outline),
+                holes.into_iter().map(scaled).collect(),
+                center_of_mass.map(|c| up.to_local(c)),
+            )?;
+            let down = Frame {
+                origin: Point::ZERO,
+                scale: 2f64.powi(-k),
+            };
+            return Ok(Part {
+                outline: down.loop_to_local(&part.outline),
+                holes: part.holes.iter().map(|h| down.loop_to_local(h)).collect(),
+                center_of_mass: part.center_of_mass.map(|c| down.to_local(c)),
+                tolerance: Tolerance::for_size(size),
+                ..part
+            });
+        }
+        let tolerance = Tolerance::for_size(size);
 
         let outline = make_loop(outline, outline_prefix, &tolerance)?;
         let mut loops = vec![outline];
@@ -278,13 +323,20 @@ fn make_loop(input: LoopInput, prefix: &str, tol: &Tolerance) -> Result<Loop, Pa
 /// Refuses a loop of zero area, and turns a clockwise one counterclockwise. For simple
 /// loops only: a crossing boundary's signed area means nothing.
 fn orient_loop(l: Loop, place: &str, tol: &Tolerance) -> Result<Loop, PartError> {
-    let area = if l.polygonal {
-        polygon_area(&l.vertices())
-    } else {
-        let o = l.arcs[0].start();
-        loop_moments(&l, o).area
+    // In a frame of unit size about the loop's first point (an exact power of two), so
+    // that the area of a part of 1e-300 does not underflow.
+    let scale = Frame::of_box(Point::ZERO, Point::new(tol.size, 0.0)).scale;
+    let frame = Frame {
+        origin: l.arcs[0].start(),
+        scale,
     };
-    if area.abs() <= tol.area {
+    let local = frame.loop_to_local(&l);
+    let area = if l.polygonal {
+        polygon_area(&local.vertices())
+    } else {
+        loop_moments(&local, Point::ZERO).area
+    };
+    if area.abs() <= tol.area * scale * scale {
         return Err(PartError::new(place, "the boundary encloses zero area"));
     }
     Ok(if area < 0.0 { reverse_loop(l) } else { l })

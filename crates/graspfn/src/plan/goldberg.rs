@@ -180,7 +180,9 @@ pub fn plan(f: &Transfer) -> Result<Plan, NoPlan> {
     // the plan states.
     let verified = verify(f, &actions, VERIFY_TOL, 0.0)
         .is_ok_and(|fin| angle_close(fin, final_angle, t, FINAL_TOL));
-    let margin = margin(f, &actions);
+    // Under a symmetry that holds to `symmetry_error`, the other windows of the circle
+    // see the stages' intervals moved by as much: the margin loses it.
+    let margin = (margin(f, &actions) - f.symmetry_error).max(0.0);
     Ok(Plan {
         kind,
         final_angle,

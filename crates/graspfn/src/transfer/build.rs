@@ -2,8 +2,9 @@
 //! push-grasp function as their composition (Fact 3), with their symmetry periods.
 
 use crate::extrema::extremum::Extrema;
-use crate::geom::{angle_close, cyclic_symmetry, wrap};
+use crate::geom::{cyclic_symmetry, wrap};
 use crate::pair::run::{run_end, Run};
+use crate::tolerance::SYMMETRY;
 use crate::transfer::function::{PieceKind, Transfer, TransferKind, TransferPiece, PIECE_ANGLE};
 
 impl Transfer {
@@ -15,12 +16,13 @@ impl Transfer {
     /// A transfer function from contiguous lifted pieces covering one period.
     pub fn from_pieces(kind: TransferKind, period: f64, pieces: Vec<TransferPiece>) -> Transfer {
         let pieces = normalise(merge_steps(pieces, period), period);
-        let symmetry = symmetry_of(&pieces, period);
+        let (symmetry, symmetry_error) = symmetry_of(&pieces, period);
         Transfer {
             kind,
             period,
             pieces,
             symmetry,
+            symmetry_error,
         }
     }
 
@@ -124,26 +126,47 @@ fn normalise(mut pieces: Vec<TransferPiece>, period: f64) -> Vec<TransferPiece> 
     pieces
 }
 
-/// The smallest `T = period/m` with the pieces repeating under a shift by `T`.
-fn symmetry_of(pieces: &[TransferPiece], period: f64) -> f64 {
+/// The smallest `T = period/m` with the pieces repeating under a shift by `T` (ends and
+/// targets within [`SYMMETRY`]), and the largest mismatch of that repetition.
+fn symmetry_of(pieces: &[TransferPiece], period: f64) -> (f64, f64) {
     let k = pieces.len();
     if k == 0 || pieces.iter().all(|p| matches!(p.kind, PieceKind::Ramp)) {
-        return period;
+        return (period, 0.0);
     }
-    let close = |a: f64, b: f64| angle_close(a, b, period, PIECE_ANGLE);
-    cyclic_symmetry(k, period, |shift, t| {
-        (0..k).all(|i| {
+    let dist = |a: f64, b: f64| {
+        let d = wrap(a - b, period);
+        d.min(period - d)
+    };
+    // The largest mismatch of the pieces shifted by `shift` places and `t`, or None
+    // where their kinds differ.
+    let mismatch = |shift: usize, t: f64| -> Option<f64> {
+        let mut worst = 0.0f64;
+        for i in 0..k {
             let a = &pieces[i];
             let b = &pieces[(i + shift) % k];
-            close(b.from, a.from + t)
-                && close(b.to, a.to + t)
-                && match (a.kind, b.kind) {
-                    (PieceKind::Ramp, PieceKind::Ramp) => true,
-                    (PieceKind::Step { to: x }, PieceKind::Step { to: y }) => close(y, x + t),
-                    _ => false,
+            worst = worst
+                .max(dist(b.from, a.from + t))
+                .max(dist(b.to, a.to + t));
+            match (a.kind, b.kind) {
+                (PieceKind::Ramp, PieceKind::Ramp) => {}
+                (PieceKind::Step { to: x }, PieceKind::Step { to: y }) => {
+                    worst = worst.max(dist(y, x + t))
                 }
-        })
-    })
+                _ => return None,
+            }
+        }
+        Some(worst)
+    };
+    let t = cyclic_symmetry(k, period, |shift, t| {
+        mismatch(shift, t).is_some_and(|w| w <= SYMMETRY)
+    });
+    let m = (period / t).round() as usize;
+    let error = if m > 1 {
+        mismatch(k / m, t).unwrap_or(0.0)
+    } else {
+        0.0
+    };
+    (t, error)
 }
 
 #[cfg(test)]

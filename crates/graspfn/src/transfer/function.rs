@@ -76,8 +76,12 @@ pub struct Transfer {
     pub period: f64,
     /// The pieces, contiguous and increasing.
     pub pieces: Vec<TransferPiece>,
-    /// The smallest `T` dividing the period with `F(θ + T) = F(θ) + T`.
+    /// The smallest `T` dividing the period with `F(θ + T) = F(θ) + T`, to within
+    /// [`SYMMETRY`](crate::tolerance::SYMMETRY).
     pub symmetry: f64,
+    /// How far `F(θ + T)` is from `F(θ) + T` at most (radians, 0 for `T` the period):
+    /// what plans made under the symmetry lose of their margin.
+    pub symmetry_error: f64,
 }
 
 /// Angles closer than this are the same when pieces are merged or compared (radians).
