@@ -210,6 +210,49 @@ impl RationalBezier {
         }
     }
 
+    /// The same curve reparametrised (`t ↦ λt / (1 − t + λt)`) so that its end weights
+    /// are equal, and scaled so that they are 1: every homogeneous control point `i` is
+    /// multiplied by `λⁱ / w₀` with `λ = (w₀ / wₙ)^(1/n)`. The curve and its line
+    /// integrals are unchanged; only the speed along it is.
+    pub fn with_unit_end_weights(&self) -> RationalBezier {
+        let n = self.degree();
+        let (w0, wn) = (self.ctrl[0][2], self.ctrl[n][2]);
+        if n == 0 || !(w0 > 0.0 && wn > 0.0) {
+            return self.clone();
+        }
+        let lambda = (w0 / wn).powf(1.0 / n as f64);
+        let mut f = 1.0 / w0;
+        let mut ctrl = Vec::with_capacity(n + 1);
+        for c in &self.ctrl {
+            ctrl.push([c[0] * f, c[1] * f, c[2] * f]);
+            f *= lambda;
+        }
+        RationalBezier { ctrl }
+    }
+
+    /// The curve cut into pieces whose weights, after [`Self::with_unit_end_weights`],
+    /// differ by at most the factor `ratio`: on each, the rational integrands of the
+    /// moments are nearly polynomials, which Gauss–Legendre integrates as its error
+    /// estimate expects (weights 1, 9000, 1 make a peak that both levels of the estimate
+    /// miss). Positive weights are assumed; at most `2^depth` pieces.
+    pub fn balanced_pieces(&self, ratio: f64, depth: u32) -> Vec<RationalBezier> {
+        let mut out = Vec::new();
+        let mut stack = vec![(self.with_unit_end_weights(), 0u32)];
+        while let Some((c, d)) = stack.pop() {
+            let (lo, hi) = c
+                .weights()
+                .fold((f64::INFINITY, 0.0f64), |(a, b), w| (a.min(w), b.max(w)));
+            if hi <= ratio * lo || d >= depth || !(lo > 0.0) {
+                out.push(c);
+            } else {
+                let (l, r) = c.split(0.5);
+                stack.push((r.with_unit_end_weights(), d + 1));
+                stack.push((l.with_unit_end_weights(), d + 1));
+            }
+        }
+        out
+    }
+
     /// The size of the control points, for error bounds.
     pub fn scale(&self) -> f64 {
         self.ctrl

@@ -15,7 +15,7 @@
 //! integrand ([`NOISE`](crate::curve::quadrature::NOISE) times the arc's distance from the origin to the integrand's
 //! power): that is the stated accuracy.
 
-use crate::curve::arc::Arc;
+use crate::curve::arc::{Arc, RationalBezier};
 use crate::curve::quadrature::{adaptive, gauss_legendre, NOISE};
 use crate::geom::{Point, Vec2};
 use crate::part::boundary::{Loop, Part};
@@ -47,6 +47,9 @@ pub fn loop_moments(l: &Loop, o: Point) -> Moments {
     m
 }
 
+/// Rational arcs are integrated in pieces whose weights differ by at most this factor.
+pub const BALANCE: f64 = 2.0;
+
 /// Green's-theorem contributions of one arc about `o`: `(½∫x dy − y dx, ⅓∫(x,y)(x dy − y dx))`.
 pub fn arc_moments(a: &Arc, o: Point) -> (f64, Vec2) {
     let f = |p: Point, d: Vec2| -> [f64; 3] {
@@ -57,17 +60,29 @@ pub fn arc_moments(a: &Arc, o: Point) -> (f64, Vec2) {
     let r = match a {
         Arc::Segment { from, to } => return segment_moments(*from - o, *to - o),
         Arc::Bezier(b) => {
-            let scale = b.scale();
-            let polynomial = b.is_polynomial();
-            let g = |t: f64| {
+            let g = |b: &RationalBezier, t: f64| {
                 let (p, n) = b.point_tangent(t);
                 let w = b.homogeneous(t)[2];
                 f(p, n / (w * w))
             };
-            if polynomial {
-                gauss_legendre(&g, 0.0, 1.0)
+            if b.is_polynomial() {
+                gauss_legendre(&|t| g(b, t), 0.0, 1.0)
             } else {
-                adaptive(&g, 0.0, 1.0, NOISE * scale.powi(3), 0)
+                // Balanced pieces, each integrated to the rounding of its own coordinates
+                // (about `o`): the tolerance is the integrand's, whatever the weights.
+                let mut total = [0.0; 3];
+                for piece in b.balanced_pieces(BALANCE, 40) {
+                    let s = piece
+                        .ctrl
+                        .iter()
+                        .map(|c| (Point::new(c[0] / c[2], c[1] / c[2]) - o).hypot())
+                        .fold(0.0, f64::max);
+                    let r = adaptive(&|t| g(&piece, t), 0.0, 1.0, NOISE * s.powi(3), 0);
+                    for k in 0..3 {
+                        total[k] += r[k];
+                    }
+                }
+                total
             }
         }
         Arc::Circular(c) => {

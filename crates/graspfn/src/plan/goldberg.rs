@@ -113,33 +113,25 @@ pub fn plan(f: &Transfer) -> Result<Plan, NoPlan> {
             reason: "the transfer function has no step: nothing ever collapses".into(),
         });
     };
-    let mut intervals: Vec<(f64, f64)> = vec![(step.from, step.to)];
     let cut = largest_jump(&bps[..k]);
     let whole_image = t - (cut.right - cut.left);
-    if step.width() < t - STRICT {
-        loop {
-            let w = width(intervals[intervals.len() - 1]);
-            if whole_image < w - STRICT {
-                break;
+    let chain = |slack: f64| chain(&bps, k, t, &step, whole_image, slack);
+    let (mut intervals, ramps) = chain(STRICT)?;
+    if ramps {
+        // An interval that ends inside a ramp has an image exactly as wide as the slack
+        // allows, so the plan above has no margin at that stage. The largest slack that
+        // keeps the plan as short spreads the room over every stage.
+        let n = intervals.len();
+        let (mut lo, mut hi) = (STRICT, t);
+        for _ in 0..40 {
+            let mid = 0.5 * (lo + hi);
+            match chain(mid) {
+                Ok((c, _)) if c.len() <= n => lo = mid,
+                _ => hi = mid,
             }
-            let (best, _) = widest_under(&bps, k, w - STRICT, t);
-            match best {
-                Some(iv) if width(iv) > w + STRICT => intervals.push(iv),
-                _ => {
-                    return Err(NoPlan {
-                        reason: format!(
-                            "no interval wider than {:.4}° has an image narrower than that \
-                             (ramps keep the orientations apart)",
-                            w.to_degrees()
-                        ),
-                    })
-                }
-            }
-            if intervals.len() > 4 * k + 8 {
-                return Err(NoPlan {
-                    reason: "the plan does not converge".into(),
-                });
-            }
+        }
+        if let Ok((c, _)) = chain(lo) {
+            intervals = c;
         }
     }
 
@@ -199,12 +191,81 @@ fn width(iv: (f64, f64)) -> f64 {
     iv.1 - iv.0
 }
 
-/// The widest interval `[Bᵢ, Bⱼ)` with `i` among the first `k` breakpoints and image
-/// width `F(Bⱼ⁻) − F(Bᵢ) < limit`; ties go to the narrower image, then to the first
-/// (all within [`STRICT`], so that rounding never changes the choice). Also returns that
-/// image width. Two pointers: linear in `bps.len()`.
-fn widest_under(bps: &[Breakpoint], k: usize, limit: f64, cap: f64) -> (Option<(f64, f64)>, f64) {
-    let mut best: Option<((f64, f64), f64)> = None;
+/// Goldberg's backward chain of intervals: `Θ₁` the widest step, each next interval the
+/// widest whose image is narrower than the last by more than `slack`, until the image of
+/// the whole circle is. Returns the chain (last action first) and whether an interval
+/// ends or starts inside a ramp.
+fn chain(
+    bps: &[Breakpoint],
+    k: usize,
+    t: f64,
+    step: &crate::transfer::TransferPiece,
+    whole_image: f64,
+    slack: f64,
+) -> Result<(Vec<(f64, f64)>, bool), NoPlan> {
+    let mut intervals: Vec<(f64, f64)> = vec![(step.from, step.to)];
+    let mut ramps = false;
+    if step.width() >= t - STRICT {
+        return Ok((intervals, ramps));
+    }
+    loop {
+        let w = width(intervals[intervals.len() - 1]);
+        if whole_image < w - slack {
+            return Ok((intervals, ramps));
+        }
+        match widest_under(bps, k, w - slack, t) {
+            Some((iv, in_ramp)) if width(iv) > w + STRICT => {
+                intervals.push(iv);
+                ramps |= in_ramp;
+            }
+            _ => {
+                return Err(NoPlan {
+                    reason: format!(
+                        "no interval wider than {:.4}° has an image narrower than that \
+                         (ramps keep the orientations apart)",
+                        w.to_degrees()
+                    ),
+                })
+            }
+        }
+        if intervals.len() > 4 * k + 8 {
+            return Err(NoPlan {
+                reason: "the plan does not converge".into(),
+            });
+        }
+    }
+}
+
+/// The widest interval, with a start among the first `k` breakpoints or inside the ramp
+/// before one, whose image `F(b⁻) − F(a)` is narrower than `limit`; ties go to the
+/// narrower image, then to the first (all within [`STRICT`], so that rounding never
+/// changes the choice). Also says whether an end lies inside a ramp.
+///
+/// An optimal interval has an end at a breakpoint (moving both ends along ramps keeps
+/// its width and its image), and where it has only one, the other lies inside a ramp,
+/// where `F(x) = x`: there the image grows exactly as fast as the interval, so the end
+/// goes as far as the limit allows. Two pointers over the starts (ends extended into the
+/// ramp that follows), and over the ends (starts extended into the ramp before): linear
+/// in `bps.len()`.
+fn widest_under(bps: &[Breakpoint], k: usize, limit: f64, cap: f64) -> Option<((f64, f64), bool)> {
+    let mut best: Option<((f64, f64), f64, bool)> = None;
+    let mut consider = |iv: (f64, f64), img: f64, in_ramp: bool| {
+        if img >= limit || width(iv) > cap + STRICT || iv.1 <= iv.0 {
+            return;
+        }
+        let better = match best {
+            None => true,
+            Some((b, bimg, _)) => {
+                width(iv) > width(b) + STRICT
+                    || ((width(iv) - width(b)).abs() <= STRICT && img < bimg - STRICT)
+            }
+        };
+        if better {
+            best = Some((iv, img, in_ramp));
+        }
+    };
+    // A hair inside the limit, where an end goes as far as a ramp allows.
+    let inside = |x: f64| x - STRICT * 1e-3;
     let mut j = 1;
     for i in 0..k.min(bps.len()) {
         j = j.max(i + 1);
@@ -215,24 +276,32 @@ fn widest_under(bps: &[Breakpoint], k: usize, limit: f64, cap: f64) -> (Option<(
         while j + 1 < bps.len() && bps[j + 1].left - base < limit && bps[j].at - bps[i].at < cap {
             j += 1;
         }
-        let img = bps[j].left - base;
-        if img >= limit {
+        consider((bps[i].at, bps[j].at), bps[j].left - base, false);
+        // The end carried on into a ramp that starts at B_j.
+        if bps[j].ramp_after && bps[j].right - base < limit {
+            let next = bps.get(j + 1).map_or(f64::INFINITY, |b| b.at);
+            let end = inside((base + limit).min(next)).min(bps[i].at + cap);
+            if end > bps[j].at {
+                consider((bps[i].at, end), end - base, true);
+            }
+        }
+    }
+    // The ends at breakpoints, the starts carried back into a ramp that ends at B_i.
+    let mut i = 0;
+    for j in 1..bps.len() {
+        while i < j && bps[j].left - bps[i].right >= limit {
+            i += 1;
+        }
+        if i == 0 || i >= j || i > k {
             continue;
         }
-        let iv = (bps[i].at, bps[j].at);
-        let better = match best {
-            None => true,
-            Some((b, bimg)) => {
-                width(iv) > width(b) + STRICT
-                    || ((width(iv) - width(b)).abs() <= STRICT && img < bimg - STRICT)
+        let before = &bps[i - 1];
+        if before.ramp_after {
+            let start = (bps[j].left - limit + STRICT * 1e-3).max(before.at);
+            if start < bps[i].at && bps[j].at - start <= cap {
+                consider((start, bps[j].at), bps[j].left - start, true);
             }
-        };
-        if better {
-            best = Some((iv, img));
         }
     }
-    match best {
-        Some((iv, img)) => (Some(iv), img),
-        None => (None, 0.0),
-    }
+    best.map(|(iv, _, in_ramp)| (iv, in_ramp))
 }

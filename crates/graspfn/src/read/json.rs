@@ -361,14 +361,29 @@ fn arc(v: &Value, place: &str) -> Result<Arc, PartError> {
             if !a.is_finite() || !b.is_finite() || a.abs() > 1e6 || b.abs() > 1e6 {
                 return Err(PartError::new(place, "the angles must be finite numbers of degrees"));
             }
-            let sweep = if b - a >= 360.0 {
-                360.0
-            } else {
-                (b - a).rem_euclid(360.0)
-            };
-            if sweep == 0.0 {
+            // Counterclockwise from a to b: a sweep of b − a where b > a (at most a whole
+            // turn: more would run over the arc twice), and of (b − a) mod 360° where
+            // b < a, a whole turn where the two name one direction (360° to 0°).
+            if b - a > 360.0 {
+                return Err(PartError::new(
+                    place,
+                    format!(
+                        "the arc sweeps {}° (from start_deg {a} to end_deg {b}), more than a whole turn: it would run over itself",
+                        b - a
+                    ),
+                ));
+            }
+            if a == b {
                 return Err(PartError::new(place, "the arc has zero length (start_deg = end_deg)"));
             }
+            let sweep = if b > a {
+                b - a
+            } else {
+                match (b - a).rem_euclid(360.0) {
+                    0.0 => 360.0,
+                    s => s,
+                }
+            };
             Ok(Arc::Circular(CircularArc {
                 center,
                 radius,

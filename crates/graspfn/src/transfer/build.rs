@@ -71,11 +71,9 @@ fn merge_steps(pieces: Vec<TransferPiece>, period: f64) -> Vec<TransferPiece> {
             continue;
         }
         if let Some(last) = out.last_mut() {
-            if let (PieceKind::Step { to: a }, PieceKind::Step { to: b }) = (last.kind, p.kind) {
-                if (a - b).abs() <= PIECE_ANGLE {
-                    last.to = p.to;
-                    continue;
-                }
+            if same_map(last.kind, p.kind, 0.0) {
+                last.to = p.to;
+                continue;
             }
         }
         out.push(p);
@@ -83,15 +81,35 @@ fn merge_steps(pieces: Vec<TransferPiece>, period: f64) -> Vec<TransferPiece> {
     if out.len() > 1 {
         let first = out[0];
         let last = out[out.len() - 1];
-        if let (PieceKind::Step { to: a }, PieceKind::Step { to: b }) = (first.kind, last.kind) {
-            if (a + period - b).abs() <= PIECE_ANGLE {
-                out.remove(0);
-                let l = out.last_mut().expect("at least one piece");
-                l.to = first.to + period;
-            }
+        if same_map(first.kind, last.kind, period) {
+            out.remove(0);
+            let l = out.last_mut().expect("at least one piece");
+            l.to = first.to + period;
+        }
+    }
+    // A single ramp round the whole circle (a disc) is the identity from 0.
+    if let [only] = out.as_slice() {
+        if only.kind == PieceKind::Ramp {
+            return vec![TransferPiece {
+                from: 0.0,
+                to: period,
+                kind: PieceKind::Ramp,
+            }];
         }
     }
     out
+}
+
+/// Whether two neighbouring pieces are one: steps to one angle (the first's target `shift`
+/// above the second's, across the period's end), or two ramps.
+fn same_map(a: PieceKind, b: PieceKind, shift: f64) -> bool {
+    match (a, b) {
+        (PieceKind::Step { to: x }, PieceKind::Step { to: y }) => {
+            (x + shift - y).abs() <= PIECE_ANGLE
+        }
+        (PieceKind::Ramp, PieceKind::Ramp) => true,
+        _ => false,
+    }
 }
 
 /// Rotates and lifts the pieces so that the first starts in `[0, period)` and is the

@@ -174,6 +174,7 @@ impl Transfer {
                 at: p.from,
                 right: p.value_at(p.from),
                 left: prev.value_at(p.from),
+                ramp_after: matches!(p.kind, PieceKind::Ramp),
             });
             i += 1;
             if i == n {
@@ -218,6 +219,8 @@ pub struct Breakpoint {
     pub right: f64,
     /// `F(b⁻)`.
     pub left: f64,
+    /// Whether the piece that starts at `b` is a ramp (`F(x) = x` on it).
+    pub ramp_after: bool,
 }
 
 /// The breakpoint with the largest jump `F(b) − F(b⁻)`: cutting the circle there
@@ -233,5 +236,6 @@ pub fn largest_jump(bps: &[Breakpoint]) -> Breakpoint {
             at: 0.0,
             right: 0.0,
             left: 0.0,
+            ramp_after: false,
         })
 }
