@@ -242,7 +242,7 @@ impl RationalBezier {
             let (lo, hi) = c
                 .weights()
                 .fold((f64::INFINITY, 0.0f64), |(a, b), w| (a.min(w), b.max(w)));
-            if hi <= ratio * lo || d >= depth || !(lo > 0.0) {
+            if hi <= ratio * lo || d >= depth || lo.is_nan() || lo <= 0.0 {
                 out.push(c);
             } else {
                 let (l, r) = c.split(0.5);
