@@ -155,6 +155,19 @@ fn load(path: &str, opts: &read::ReadOptions) -> Result<(graspfn::Part, Analysis
     }
 }
 
+/// Checks the analysis against the part by the independent path (`graspfn::verify`); a
+/// disagreement is printed and becomes exit status 3.
+fn check<'a>(
+    path: &str,
+    part: &graspfn::Part,
+    a: &'a Analysis,
+) -> Result<graspfn::verify::Checked<'a>, ExitCode> {
+    graspfn::verify::check(part, a).map_err(|d| {
+        eprintln!("error: {path}: {d}");
+        ExitCode::from(3)
+    })
+}
+
 /// `graspfn report`: every file written, exit 0 even without a plan (the pictures say so).
 fn report(
     path: &str,
@@ -174,6 +187,9 @@ fn report(
         Ok(x) => x,
         Err(c) => return c,
     };
+    if let Err(c) = check(path, &part, &a) {
+        return c;
+    }
     match graspfn::report::write_report(&part, &a, &opts, out) {
         Ok(files) => {
             println!("wrote {} files to {}", files.len(), out.display());
@@ -226,10 +242,13 @@ fn print_json<T: serde::Serialize>(v: &T) -> ExitCode {
 fn run(cli: Cli) -> ExitCode {
     match cli.command {
         Command::Analyze { part, json, read } => {
-            let a = match load(&part, &read.options()) {
-                Ok((_, a)) => a,
+            let (p, a) = match load(&part, &read.options()) {
+                Ok(x) => x,
                 Err(c) => return c,
             };
+            if let Err(c) = check(&part, &p, &a) {
+                return c;
+            }
             if json {
                 print_json(&json::analysis_report(&a))
             } else {
@@ -243,8 +262,12 @@ fn run(cli: Cli) -> ExitCode {
             json,
             read,
         } => {
-            let a = match load(&part, &read.options()) {
-                Ok((_, a)) => a,
+            let (p, a) = match load(&part, &read.options()) {
+                Ok(x) => x,
+                Err(c) => return c,
+            };
+            let checked = match check(&part, &p, &a) {
+                Ok(c) => c,
                 Err(c) => return c,
             };
             let kind = if push_grasp {
@@ -252,7 +275,7 @@ fn run(cli: Cli) -> ExitCode {
             } else {
                 PlanKind::Squeeze
             };
-            match a.plan(kind) {
+            match checked.plan(kind) {
                 Ok(p) => {
                     if json {
                         print_json(&json::plan_report(&p))
@@ -261,9 +284,13 @@ fn run(cli: Cli) -> ExitCode {
                         ExitCode::SUCCESS
                     }
                 }
-                Err(e) => {
+                Err(graspfn::verify::Refusal::NoPlan(e)) => {
                     eprintln!("graspfn: {part}: {e}");
                     ExitCode::from(1)
+                }
+                Err(graspfn::verify::Refusal::Disagreement(d)) => {
+                    eprintln!("error: {part}: {d}");
+                    ExitCode::from(3)
                 }
             }
         }

@@ -52,6 +52,7 @@ pub fn routes() -> Router<AppState> {
 /// | 405 | `method-not-allowed` | e.g. `GET /api/analyze` |
 /// | 413 | `too-large` | the body is larger than the limit |
 /// | 422 | `no-plan` | the part has no plan (exit status 1), with the reason |
+/// | 500 | `disagreement` | the analysis and its independent check disagree (exit status 3) |
 /// | 422 | `analysis-failed` | the computation broke down on this part |
 /// | 500 | `internal` | a bug (a panic in the computation) |
 /// | 503 | `busy` | every worker stayed busy for the whole time limit |
@@ -117,6 +118,15 @@ impl ApiError {
             reason: Some(e.reason.clone()),
             ..ApiError::new(StatusCode::UNPROCESSABLE_ENTITY, "no-plan", e.to_string())
         }
+    }
+
+    /// 500: the analysis and its independent check disagree.
+    pub fn disagreement(d: &graspfn::verify::Disagreement) -> Self {
+        ApiError::new(
+            StatusCode::INTERNAL_SERVER_ERROR,
+            "disagreement",
+            d.to_string(),
+        )
     }
 
     fn too_large(limit: usize) -> Self {
@@ -367,15 +377,22 @@ pub struct Analysed {
 pub fn load(bytes: &[u8], p: &Params) -> Result<Analysed, ApiError> {
     let format = p.format.unwrap_or_else(|| sniff(bytes));
     let loaded = read::parse_bytes(bytes, format, &p.stem, &p.read).map_err(ApiError::part)?;
-    match analyze(&loaded.part) {
-        Ok(analysis) => Ok(Analysed { loaded, analysis }),
-        Err(graspfn::Error::Part(e)) => Err(ApiError::part(loaded.rename(e))),
-        Err(graspfn::Error::Analysis(e)) => Err(ApiError::new(
-            StatusCode::UNPROCESSABLE_ENTITY,
-            "analysis-failed",
-            e.to_string(),
-        )),
-    }
+    let analysis = match analyze(&loaded.part) {
+        Ok(analysis) => analysis,
+        Err(graspfn::Error::Part(e)) => return Err(ApiError::part(loaded.rename(e))),
+        Err(graspfn::Error::Analysis(e)) => {
+            return Err(ApiError::new(
+                StatusCode::UNPROCESSABLE_ENTITY,
+                "analysis-failed",
+                e.to_string(),
+            ))
+        }
+    };
+    // The analysis checked against the part by the independent path, as the command
+    // line does (its exit status 3): a disagreement is this server's failure, never an
+    // answer.
+    graspfn::verify::check(&loaded.part, &analysis).map_err(|d| ApiError::disagreement(&d))?;
+    Ok(Analysed { loaded, analysis })
 }
 
 /// Runs `f` on a blocking worker thread: waits at most the time limit for a free
@@ -506,10 +523,13 @@ async fn plan_route(
         } else {
             PlanKind::Squeeze
         };
-        a.analysis
-            .plan(kind)
-            .map(|plan| json::plan_report(&plan))
-            .map_err(|e| ApiError::no_plan(&e))
+        let checked = graspfn::verify::check(&a.loaded.part, &a.analysis)
+            .map_err(|d| ApiError::disagreement(&d))?;
+        match checked.plan(kind) {
+            Ok(plan) => Ok(json::plan_report(&plan)),
+            Err(graspfn::verify::Refusal::NoPlan(e)) => Err(ApiError::no_plan(&e)),
+            Err(graspfn::verify::Refusal::Disagreement(d)) => Err(ApiError::disagreement(&d)),
+        }
     })
     .await?;
     Ok(json_response(&r))

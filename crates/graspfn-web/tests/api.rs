@@ -97,10 +97,12 @@ struct Expected {
 fn expected(bytes: &[u8], format: Format, name: &str) -> Expected {
     let loaded = parse_bytes(bytes, format, name, &ReadOptions::default()).unwrap();
     let a = analyze(&loaded.part).unwrap();
+    let checked = graspfn::verify::check(&loaded.part, &a).expect("the independent check agrees");
     let plan = |k| {
-        a.plan(k)
+        checked
+            .plan(k)
             .map(|p| pretty(&json::plan_report(&p)))
-            .map_err(|e| e.reason)
+            .map_err(|e| graspfn::NoPlan::from(e).reason)
     };
     let rep = build_report(&loaded.part, &a, &ReportOptions::default());
     Expected {

@@ -46,6 +46,9 @@ pub struct Analysis {
     /// cancellation of coordinates far from the origin (none where that frame is the
     /// file's).
     local_hull: Option<Hull>,
+    /// The center of mass in the part's own frame, as the analysis used it (mapping it
+    /// back and forth would round it, by `10⁻⁷` at `10⁹`).
+    local_center: Point,
 }
 
 /// Analyses a validated part: in its own frame ([`Frame`]), whatever its position and
@@ -113,6 +116,7 @@ pub fn analyze(part: &Part) -> Result<Analysis, Error> {
         push_grasp,
         frame,
         local_hull,
+        local_center: center_of_mass,
     })
 }
 
@@ -185,6 +189,11 @@ fn strictly_inside(hull: &Hull, p: Point) -> bool {
 }
 
 impl Analysis {
+    /// The center of mass in the part's own frame ([`Analysis::frame`]).
+    pub fn center_in_own_frame(&self) -> Point {
+        self.local_center
+    }
+
     /// The transfer function that plans of `kind` are made of: the squeeze or the
     /// push-grasp function.
     pub fn transfer(&self, kind: PlanKind) -> &Transfer {
@@ -208,7 +217,7 @@ impl Analysis {
     /// `r(θ)` about the center of mass (θ in radians).
     pub fn radius_at(&self, theta: f64) -> f64 {
         let hull = self.local_hull.as_ref().unwrap_or(&self.hull);
-        let c = self.frame.to_local(self.center_of_mass);
+        let c = self.local_center;
         self.frame
             .length_to_file(extrema::radius_at(hull, c, theta))
     }

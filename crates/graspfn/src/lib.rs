@@ -23,6 +23,8 @@
 //!        │
 //!  plan/                           the shortest plan (Goldberg), its verification            §2.4
 //!        │
+//!  verify/                         the same answers checked on the part itself, by a second path
+//!        │
 //!  report/                         the JSON of the conventions, tables, pictures, the page
 //! ```
 //!
@@ -30,7 +32,10 @@
 //! use graspfn::{read, analyze, PlanKind};
 //! let part = read::json::parse_part(r#"{"name": "L", "polygon": [[0,0],[2,0],[2,1],[1,1],[1,2],[0,2]]}"#).unwrap();
 //! let analysis = analyze(&part).unwrap();
-//! let plan = analysis.plan(PlanKind::Squeeze).unwrap();
+//! // The analysis checked against the part by a second, independent path; only then
+//! // can a plan be verified.
+//! let checked = graspfn::verify::check(&part, &analysis).unwrap();
+//! let plan = checked.plan(PlanKind::Squeeze).unwrap();
 //! assert!(plan.verified);
 //! ```
 //!
@@ -51,6 +56,7 @@ pub mod read;
 pub mod report;
 pub mod tolerance;
 pub mod transfer;
+pub mod verify;
 
 pub use analysis::{analyze, Analysis};
 pub use error::{AnalysisError, Error, NoPlan, PartError, ReadError};

@@ -136,7 +136,7 @@ fn flint_stone_matches_the_paper() {
 
 #[test]
 fn pie_has_two_steps_and_a_forty_degree_ramp_and_a_three_action_plan() {
-    let (_, a) = example("pie");
+    let (part, a) = example("pie");
     let ramps = &a.diameter.ramps;
     assert_eq!(ramps.len(), 1);
     assert!((ramps[0].from / DEG - 70.0).abs() < 1e-9 && (ramps[0].to / DEG - 110.0).abs() < 1e-9);
@@ -164,7 +164,8 @@ fn pie_has_two_steps_and_a_forty_degree_ramp_and_a_three_action_plan() {
             .iter()
             .any(|e| e.kind == Kind::Max && (e.angle / DEG - end).abs() < 1e-9));
     }
-    let plan = a.plan(PlanKind::Squeeze).unwrap();
+    let checked = graspfn::verify::check(&part, &a).expect("the independent check agrees");
+    let plan = checked.plan(PlanKind::Squeeze).unwrap();
     assert_eq!(plan.actions.len(), 3, "{:?}", plan.actions);
     assert!(plan.verified);
     // Simulated with the pie's own squeeze function, written here: flush with an edge
@@ -501,11 +502,12 @@ fn oracle_runs(ex: &[(f64, bool)], period: f64) -> ORuns {
     ORuns { period, runs }
 }
 
-fn check_plans(tp: &TPart, a: &Analysis, ox: &OracleExtrema) {
+fn check_plans(tp: &TPart, part: &Part, a: &Analysis, ox: &OracleExtrema) {
     let d_runs = oracle_runs(&ox.d, PI);
     let r_runs = oracle_runs(&ox.r, TAU);
+    let checked = graspfn::verify::check(part, a).expect("the independent check agrees");
     for kind in [PlanKind::Squeeze, PlanKind::PushGrasp] {
-        let plan = a.plan(kind).expect("a plan");
+        let plan = checked.plan(kind).expect("a plan");
         assert!(plan.verified);
         let push = (kind == PlanKind::PushGrasp).then_some(&r_runs);
         let finals = simulate(&d_runs, push, &plan.actions, 10_000);
@@ -580,7 +582,7 @@ proptest! {
         prop_assert!((a.center_of_mass - c).hypot() < 1e-6 * size, "center {:?} vs {:?}", a.center_of_mass, c);
         let (brute, mut ox) = oracle_extrema(&tp, &a);
         check_curved(&tp, &a, &brute, &mut ox);
-        check_plans(&tp, &a, &ox);
+        check_plans(&tp, &part, &a, &ox);
         check_mirror(&tp, &a);
     }
 }

@@ -146,8 +146,10 @@ fn check_against_oracle(pts: &[Point], a: &Analysis) {
     // Plans, simulated from 10 000 initial orientations with the oracle's functions.
     let d_runs = brute.runs(Fun::Diameter, samples);
     let r_runs = brute.runs(Fun::Radius, samples);
+    let p = part(pts).expect("a valid part");
+    let checked = graspfn::verify::check(&p, a).expect("the independent check agrees");
     for kind in [PlanKind::Squeeze, PlanKind::PushGrasp] {
-        let plan = a.plan(kind).expect("polygons always have a plan");
+        let plan = checked.plan(kind).expect("polygons always have a plan");
         assert!(plan.verified, "{kind:?} plan not verified");
         let push = (kind == PlanKind::PushGrasp).then_some(&r_runs);
         let finals = simulate(&d_runs, push, &plan.actions, 10_000);

@@ -262,7 +262,10 @@ impl RationalBezier {
     }
 
     /// The tangent direction at an end (`t = 0` or `1`), robust where the derivative
-    /// vanishes: the first control point distinct from the end point.
+    /// vanishes: the first control point distinct from the end point. Distinct beyond
+    /// rounding: a piece cut by de Casteljau from a curve whose control point coincides
+    /// with its end (a kink drawn with a doubled control point) has that point a few ulps
+    /// away, in a direction that is only the rounding's.
     pub fn end_tangent(&self, at_end: bool) -> Vec2 {
         let n = self.ctrl.len();
         let proj = |c: &[f64; 3]| Point::new(c[0] / c[2], c[1] / c[2]);
@@ -272,14 +275,27 @@ impl RationalBezier {
             (0..n).collect()
         };
         let p0 = proj(&self.ctrl[idx[0]]);
+        let size = self
+            .ctrl
+            .iter()
+            .map(|c| {
+                let q = proj(c);
+                q.x.abs().max(q.y.abs())
+            })
+            .fold(0.0, f64::max);
+        let noise = 16.0 * n as f64 * f64::EPSILON * size;
+        let mut fallback = None;
         for &i in &idx[1..] {
             let q = proj(&self.ctrl[i]);
             let v = q - p0;
-            if v.hypot2() > 0.0 {
+            if v.x.abs().max(v.y.abs()) > noise {
                 return if at_end { -v } else { v };
             }
+            if fallback.is_none() && v.hypot2() > 0.0 {
+                fallback = Some(if at_end { -v } else { v });
+            }
         }
-        Vec2::new(1.0, 0.0)
+        fallback.unwrap_or(Vec2::new(1.0, 0.0))
     }
 
     /// The parameter in `[0, 1]` where the tangent points along `dir`, for a curve whose
@@ -292,7 +308,12 @@ impl RationalBezier {
             dir.cross(n)
         };
         let (mut a, mut b) = (0.0f64, 1.0f64);
-        let (mut fa, mut fb) = (f(a), f(b));
+        // At the ends, the tangent's direction from the control points: where a control
+        // point doubles the end point, N vanishes there and its rounding points anywhere.
+        let (mut fa, mut fb) = (
+            dir.cross(self.end_tangent(false)),
+            dir.cross(self.end_tangent(true)),
+        );
         if fa >= 0.0 {
             return 0.0;
         }

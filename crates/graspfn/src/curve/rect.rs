@@ -20,6 +20,14 @@ impl Rect {
         Rect { lo: p, hi: p }
     }
 
+    /// The smallest box holding both.
+    pub fn union(self, other: Rect) -> Rect {
+        Rect {
+            lo: Point::new(self.lo.x.min(other.lo.x), self.lo.y.min(other.lo.y)),
+            hi: Point::new(self.hi.x.max(other.hi.x), self.hi.y.max(other.hi.y)),
+        }
+    }
+
     /// Grows the box by `e` on every side.
     pub fn inflate(self, e: f64) -> Rect {
         Rect {

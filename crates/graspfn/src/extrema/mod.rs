@@ -40,17 +40,16 @@ pub mod extremum;
 pub mod sign;
 pub mod symmetry;
 
-pub use crate::pair::run::Run;
-pub use extremum::{AnalysisError, Contact, ContactKind, Extrema, Extremum, Kind, Ramp, Which};
-
 use crate::geom::{dir, jaw_of_normal, normal_of_jaw, wrap, Point, HALF_TURN, TURN};
 use crate::hull::antipodal::{central_pieces, for_each_antipodal_piece};
 use crate::hull::feature::Hull;
 use crate::pair::arc_arc::ANGLE_PRECISION;
+pub use crate::pair::run::Run;
 use crate::pair::run::{drop_slivers, run_end};
 use crate::pair::Unresolved;
 use crate::tolerance::Tolerance;
 use contact::contact_at;
+pub use extremum::{AnalysisError, Contact, ContactKind, Extrema, Extremum, Kind, Ramp, Which};
 use sign::piece_runs;
 use symmetry::symmetry_of;
 

@@ -19,11 +19,10 @@ pub mod curved;
 pub mod feature;
 pub mod polygon;
 
-pub use feature::{Edge, Feature, Hull};
-
 use crate::curve::piece::pieces_of_arcs;
 use crate::error::PartError;
 use crate::part::boundary::Part;
+pub use feature::{Edge, Feature, Hull};
 
 impl Hull {
     /// The hull of a part's outline: Melkman's algorithm for a polygon, the curved hull

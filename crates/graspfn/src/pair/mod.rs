@@ -42,11 +42,10 @@ pub mod run;
 pub mod span;
 pub mod vertex;
 
+use crate::tolerance::Tolerance;
 pub use arc_arc::Unresolved;
 pub use run::{drop_slivers, push_run, run_end, Run};
 pub use span::{quick_sign, Relation, Span, Support};
-
-use crate::tolerance::Tolerance;
 
 /// Appends the sign runs of the pair function over the span; refuses (an
 /// [`Unresolved`] error) where rounding keeps a root from its promised precision.

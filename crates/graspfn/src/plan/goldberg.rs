@@ -19,12 +19,12 @@
 //!
 //! The actions are then set forwards, the first at 0: each shifts the gripper so that
 //! the previous image lands centred inside the next stage's interval. Every plan is
-//! verified ([`crate::plan::verify`]) and its margin, the error each action may make,
+//! verified ([`crate::plan::propagate`]) and its margin, the error each action may make,
 //! measured.
 
 use crate::error::NoPlan;
 use crate::geom::{angle_close, wrap_snap};
-use crate::plan::verify::{margin, verify, FINAL_TOL, VERIFY_TOL};
+use crate::plan::propagate::{margin, verify, FINAL_TOL, VERIFY_TOL};
 use crate::transfer::function::{largest_jump, Breakpoint, Transfer, TransferKind};
 
 /// Images must be narrower than their target interval by at least this (radians).
@@ -80,7 +80,12 @@ pub struct Plan {
     pub period: f64,
     /// The largest error of every action under which the plan still works, radians.
     pub margin: f64,
-    /// Whether the plan was checked by propagating every initial orientation.
+    /// Whether every initial orientation, propagated as intervals through the transfer
+    /// function the plan was made from, ends at the final angle.
+    pub propagated: bool,
+    /// Whether the plan also passed the check that shares nothing with its transfer
+    /// function: simulated on the part, whose extrema were checked against its arcs
+    /// (`graspfn::verify`). False until that check has run.
     pub verified: bool,
     /// Stages, in the order of the actions.
     pub stages: Vec<Stage>,
@@ -170,7 +175,7 @@ pub fn plan(f: &Transfer) -> Result<Plan, NoPlan> {
     let final_angle = wrap_snap(image.0, t, 1e-9);
     // Verified: every orientation, propagated as intervals, ends at the final angle that
     // the plan states.
-    let verified = verify(f, &actions, VERIFY_TOL, 0.0)
+    let propagated = verify(f, &actions, VERIFY_TOL, 0.0)
         .is_ok_and(|fin| angle_close(fin, final_angle, t, FINAL_TOL));
     // Under a symmetry that holds to `symmetry_error`, the other windows of the circle
     // see the stages' intervals moved by as much: the margin loses it.
@@ -182,7 +187,8 @@ pub fn plan(f: &Transfer) -> Result<Plan, NoPlan> {
         symmetry: t,
         period: f.period,
         margin,
-        verified,
+        propagated,
+        verified: false,
         stages,
     })
 }

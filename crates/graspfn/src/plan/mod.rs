@@ -9,9 +9,9 @@
 //! | module | what |
 //! |---|---|
 //! | [`goldberg`] | the planner, backwards from the widest step |
-//! | [`verify`] | every orientation propagated through the plan, and the margin |
+//! | [`propagate`] | every orientation propagated through the transfer function, and the margin |
 
 pub mod goldberg;
-pub mod verify;
+pub mod propagate;
 
 pub use goldberg::{plan, Plan, PlanKind, Stage, STRICT};

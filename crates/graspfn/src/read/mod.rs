@@ -9,27 +9,18 @@
 //! rational Bézier pieces by knot insertion.
 
 pub mod drawing;
-
 pub mod dxf;
 pub mod input;
-
 pub mod json;
-
 pub mod nurbs;
-
 pub mod svg;
-
 pub mod units;
 
 use crate::error::{PartError, ReadError};
-
 use crate::part::Part;
-
-use std::io::Read;
-
-use std::path::Path;
-
 pub use input::{Loaded, LoopPlaces, PartInput, Places, ReadOptions};
+use std::io::Read;
+use std::path::Path;
 
 /// The largest part file graspfn reads, in bytes.
 pub const FILE_LIMIT: u64 = 256 * 1024 * 1024;

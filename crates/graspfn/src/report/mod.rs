@@ -12,30 +12,20 @@
 
 pub mod files;
 pub mod html;
-
 pub mod json;
-
 pub mod plot;
-
 pub mod svg;
-
 pub mod table;
-
 pub mod trace;
 
 use crate::analysis::Analysis;
-
+use crate::error::NoPlan;
 use crate::part::Part;
-
 use crate::plan::PlanKind;
-
 use crate::transfer::TransferKind;
-
-use std::io;
-
-use std::path::{Path, PathBuf};
-
 pub use files::{Report, ReportOptions, FILES};
+use std::io;
+use std::path::{Path, PathBuf};
 
 /// Every picture and the page, in memory. A part without a plan gets its report, with
 /// "no plan" panels where the plans would be.
@@ -54,8 +44,22 @@ pub fn build_report(part: &Part, a: &Analysis, opts: &ReportOptions) -> Report {
 /// The SVG pictures of [`build_report`] and the plans, without the page (for a caller
 /// that lays them out itself, as `graspfn serve` does).
 pub fn build_pictures(part: &Part, a: &Analysis, opts: &ReportOptions) -> Report {
-    let squeeze = a.plan(PlanKind::Squeeze);
-    let push_grasp = a.plan(PlanKind::PushGrasp);
+    // The plans as the command line gives them: simulated on the part, whose extrema
+    // are checked first; a disagreement is shown where the plan would be.
+    let (squeeze, push_grasp) = match crate::verify::check(part, a) {
+        Ok(checked) => (
+            checked.plan(PlanKind::Squeeze).map_err(NoPlan::from),
+            checked.plan(PlanKind::PushGrasp).map_err(NoPlan::from),
+        ),
+        Err(d) => {
+            let refused = || {
+                Err(NoPlan {
+                    reason: d.to_string(),
+                })
+            };
+            (refused(), refused())
+        }
+    };
     let starts = if opts.starts_deg.is_empty() {
         ReportOptions::default().starts_deg
     } else {

@@ -3,25 +3,16 @@
 //! handed to the choice of the part.
 
 use crate::error::PartError;
-
 use crate::part::ARC_LIMIT;
-
 use crate::read::drawing::{self, is_degenerate, transform_arc, Curve, Outline};
-
 use crate::read::input::{Loaded, ReadOptions};
-
-use kurbo::Affine;
-
-use roxmltree::{Document, Node, NodeId, ParsingOptions};
-
-use std::str::FromStr;
-
-use svgtypes::{Length, Transform, ViewBox};
-
-use crate::read::svg::path::{Local, Sub};
-
 use crate::read::svg::attribute::{absolute_mm, name_of, one_line, short, unit_name};
+use crate::read::svg::path::{Local, Sub};
 use crate::read::svg::shape::shape;
+use kurbo::Affine;
+use roxmltree::{Document, Node, NodeId, ParsingOptions};
+use std::str::FromStr;
+use svgtypes::{Length, Transform, ViewBox};
 
 const SVG_NS: &str = "http://www.w3.org/2000/svg";
 

@@ -1,5 +1,6 @@
-//! Verification of plans: the whole circle of initial orientations propagated through
-//! the actions as intervals, exactly.
+//! The plan's own check: the whole circle of initial orientations propagated through
+//! the actions as intervals of the transfer function, exactly. (The check that shares
+//! nothing with the transfer function is the `verify` stage's.)
 //!
 //! Because the lifted transfer function `F` is non-decreasing, the image of an interval
 //! `[x, y]` is the interval `[F(x), F(y)]`; the first action, which meets the part in

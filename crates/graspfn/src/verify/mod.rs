@@ -1,0 +1,149 @@
+//! The verification stage: the analysis and its plans checked by a second path that
+//! shares nothing with the extrema and transfer stages that made them.
+//!
+//! Takes the part itself and what was reported of it, and gives a certificate or a
+//! [`Disagreement`]. The support function is computed directly from the part's arcs
+//! ([`support`]); every reported extremum must be where the slope changes sign as its
+//! kind says, with the slope's certified sign checked beside it on both sides, within
+//! every run and on a grid ([`extrema`]); and every plan is simulated from a dense set of
+//! initial orientations and every critical one, with and without action errors up to its
+//! margin, the part coming to rest at the checked extrema ([`simulate`]). Only a plan that
+//! passes both its own propagation and this check is `verified`.
+//!
+//! | module | what |
+//! |---|---|
+//! | [`support`] | the support function from the arcs, and certified slopes |
+//! | [`extrema`] | the reported extrema checked against the part |
+//! | [`simulate`] | plans simulated on the part |
+
+pub mod extrema;
+pub mod simulate;
+pub mod support;
+
+use crate::analysis::Analysis;
+use crate::error::NoPlan;
+use crate::extrema::{Extrema, Which};
+use crate::part::boundary::Part;
+use crate::part::frame::Frame;
+use crate::plan::{Plan, PlanKind};
+use support::Oracle;
+
+/// The analysis (or a plan) and the part itself disagree: graspfn refuses to answer.
+#[derive(Clone, Debug, thiserror::Error, PartialEq, Eq)]
+#[error("the analysis and its independent check disagree: {0}")]
+pub struct Disagreement(pub String);
+
+/// What the check of an analysis did.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Certificate {
+    /// Slopes evaluated on the part.
+    pub probes: usize,
+}
+
+/// Why a checked analysis gives no plan: none exists, or the simulation disagrees.
+#[derive(Clone, Debug, thiserror::Error, PartialEq, Eq)]
+pub enum Refusal {
+    /// The part has no plan.
+    #[error(transparent)]
+    NoPlan(#[from] NoPlan),
+    /// The plan and the part disagree.
+    #[error(transparent)]
+    Disagreement(#[from] Disagreement),
+}
+
+impl From<Refusal> for NoPlan {
+    /// A plan that its check refuses is no plan (for the report's panels).
+    fn from(r: Refusal) -> NoPlan {
+        match r {
+            Refusal::NoPlan(n) => n,
+            Refusal::Disagreement(d) => NoPlan {
+                reason: d.to_string(),
+            },
+        }
+    }
+}
+
+/// An analysis whose extrema have been checked against the part: the only way to
+/// [`Checked::plan`], so that no plan is called verified on unchecked extrema.
+#[derive(Clone, Copy, Debug)]
+pub struct Checked<'a> {
+    analysis: &'a Analysis,
+    certificate: Certificate,
+}
+
+/// Checks the analysis of `part` ([`check_analysis`]).
+pub fn check<'a>(part: &Part, a: &'a Analysis) -> Result<Checked<'a>, Disagreement> {
+    Ok(Checked {
+        analysis: a,
+        certificate: check_analysis(part, a)?,
+    })
+}
+
+impl Checked<'_> {
+    /// The analysis that was checked.
+    pub fn analysis(&self) -> &Analysis {
+        self.analysis
+    }
+
+    /// What its check did.
+    pub fn certificate(&self) -> Certificate {
+        self.certificate
+    }
+
+    /// The optimal plan, simulated on the part: `verified` when both its own
+    /// propagation and the simulation pass; a disagreement refuses it.
+    pub fn plan(&self, kind: PlanKind) -> Result<Plan, Refusal> {
+        let mut plan = self.analysis.plan(kind)?;
+        check_plan(self.analysis, &plan)?;
+        plan.verified = plan.propagated;
+        Ok(plan)
+    }
+}
+
+/// The part in the analysis's own frame, and the analysis's extrema mapped into it.
+fn local(part: &Part, a: &Analysis) -> (Part, Extrema, Extrema) {
+    let frame = a.frame;
+    let part = if frame == Frame::IDENTITY {
+        part.clone()
+    } else {
+        part.in_frame(&frame)
+    };
+    let into = |e: &Extrema| {
+        let mut e = e.clone();
+        if let Which::Radius(_) = e.which {
+            e.which = Which::Radius(a.center_in_own_frame());
+        }
+        for x in &mut e.extrema {
+            x.value *= frame.scale;
+        }
+        for r in &mut e.ramps {
+            r.value *= frame.scale;
+        }
+        e
+    };
+    (part, into(&a.diameter), into(&a.radius))
+}
+
+/// Checks the analysis's extrema of `d` and `r` against the part itself.
+pub fn check_analysis(part: &Part, a: &Analysis) -> Result<Certificate, Disagreement> {
+    let (part, d, r) = local(part, a);
+    let oracle = Oracle::new(&part.outline.arcs);
+    let center = match r.which {
+        Which::Radius(c) => c,
+        Which::Diameter => unreachable!("the radius function has a center"),
+    };
+    let probes = extrema::check(&oracle, &d, None)? + extrema::check(&oracle, &r, Some(center))?;
+    Ok(Certificate { probes })
+}
+
+/// Simulates the plan on the part, with the rest angles of the analysis's extrema
+/// (which [`check_analysis`] checks). Returns how many runs were made.
+pub fn check_plan(a: &Analysis, plan: &Plan) -> Result<usize, Disagreement> {
+    let squeeze = simulate::Rest::new(&a.diameter);
+    let push = simulate::Rest::new(&a.radius);
+    let (first, error) = match plan.kind {
+        PlanKind::Squeeze => (&a.diameter, a.squeeze.symmetry_error),
+        PlanKind::PushGrasp => (&a.radius, a.push_grasp.symmetry_error),
+    };
+    simulate::check_plan(plan, &squeeze, &push, first, error)
+}

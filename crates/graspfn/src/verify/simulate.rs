@@ -1,0 +1,140 @@
+//! Plans simulated on the part: every action applied to many initial orientations, the
+//! part turned down its diameter (or radius, then diameter) to rest, as Facts 1 to 3
+//! say, with the rest angles those of the extrema that [`crate::verify::extrema`] has
+//! checked against the part itself; nothing here comes from the transfer functions or
+//! their planner.
+//!
+//! The orientations follow the conventions' bookkeeping: a part at world rotation `φ`
+//! meets an action at gripper angle `α` with jaw direction `θ = α − φ`, comes to rest at
+//! `θ'`, and is then at `φ' = α − θ'`. Starts are a dense grid of world rotations and
+//! every rotation that puts the first action within a hair of a reported extremum; each
+//! is run with exact actions and with several patterns of action errors up to the
+//! plan's margin.
+
+use crate::extrema::Extrema;
+use crate::plan::{Plan, PlanKind};
+use crate::verify::extrema::{claimed_runs, ClaimedRun};
+use crate::verify::Disagreement;
+use std::f64::consts::{PI, TAU};
+
+/// Initial world rotations on the grid, over a whole turn.
+pub const STARTS: usize = 1440;
+
+/// Final orientations agree when they are this close, modulo the plan's symmetry
+/// (radians), beside the symmetry's own error.
+pub const AGREE: f64 = 1e-7;
+
+/// Where a part comes to rest from jaw direction `θ`, descending one function: the end
+/// of a falling run, the start of a rising one, `θ` itself on a ramp (lifted: the result
+/// is the real rotation's end, within a period of `θ`).
+pub struct Rest {
+    runs: Vec<ClaimedRun>,
+    period: f64,
+}
+
+impl Rest {
+    /// The rest map of the checked extrema.
+    pub fn new(e: &Extrema) -> Rest {
+        Rest {
+            runs: claimed_runs(e),
+            period: e.period,
+        }
+    }
+
+    /// The rest angle from `theta` (lifted).
+    pub fn rest(&self, theta: f64) -> f64 {
+        let Some(first) = self.runs.first() else {
+            return theta;
+        };
+        let x = first.from + (theta - first.from).rem_euclid(self.period);
+        let off = theta - x;
+        let i = self.runs.partition_point(|r| r.from <= x).max(1) - 1;
+        let r = self.runs[i];
+        match r.sign {
+            s if s < 0 => r.to + off,
+            s if s > 0 => r.from + off,
+            _ => theta,
+        }
+    }
+}
+
+/// Runs the plan from every start and error pattern; the final jaw directions must agree
+/// with the plan's final angle modulo its symmetry. Returns how many runs were made.
+pub fn check_plan(
+    plan: &Plan,
+    squeeze: &Rest,
+    push: &Rest,
+    first: &Extrema,
+    symmetry_error: f64,
+) -> Result<usize, Disagreement> {
+    let action = |theta: f64| match plan.kind {
+        PlanKind::Squeeze => squeeze.rest(theta),
+        PlanKind::PushGrasp => squeeze.rest(push.rest(theta)),
+    };
+    let a0 = plan.actions[0];
+    let mut starts: Vec<f64> = (0..STARTS)
+        .map(|i| TAU * i as f64 / STARTS as f64)
+        .collect();
+    for x in &first.extrema {
+        for k in [-1.0, 1.0] {
+            for turn in [0.0, PI] {
+                starts.push(a0 - (x.angle + turn) - k * 1e-6);
+            }
+        }
+    }
+    let n = plan.actions.len();
+    let m = 0.99 * plan.margin.min(PI / 8.0);
+    let mut patterns: Vec<Vec<f64>> = vec![vec![0.0; n], vec![m; n], vec![-m; n]];
+    patterns.push((0..n).map(|i| if i % 2 == 0 { m } else { -m }).collect());
+    let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+    for _ in 0..4 {
+        patterns.push(
+            (0..n)
+                .map(|_| {
+                    seed = seed
+                        .wrapping_mul(6364136223846793005)
+                        .wrapping_add(1442695040888963407);
+                    if seed >> 63 == 0 {
+                        m
+                    } else {
+                        -m
+                    }
+                })
+                .collect(),
+        );
+    }
+    let t = plan.symmetry;
+    let tol = AGREE + 2.0 * symmetry_error;
+    let mut count = 0;
+    for errors in &patterns {
+        for &phi0 in &starts {
+            let mut phi = phi0;
+            let mut last = 0.0;
+            for (alpha, e) in plan.actions.iter().zip(errors) {
+                let a = alpha + e;
+                last = action(a - phi);
+                phi = a - last;
+            }
+            count += 1;
+            let d = (last - plan.final_angle).rem_euclid(t);
+            if d.min(t - d) > tol {
+                return Err(Disagreement(format!(
+                    "the {} plan does not orient the part as it says: started at world \
+                     rotation {:.6}°{}, the part ends at jaw direction {:.6}°, not {:.6}° \
+                     (modulo {:.2}°)",
+                    plan.kind.name(),
+                    phi0.to_degrees(),
+                    if errors.iter().any(|&e| e != 0.0) {
+                        format!(" with action errors of ±{:.4}°", m.to_degrees())
+                    } else {
+                        String::new()
+                    },
+                    last.rem_euclid(t).to_degrees(),
+                    plan.final_angle.to_degrees(),
+                    t.to_degrees()
+                )));
+            }
+        }
+    }
+    Ok(count)
+}
