@@ -5,6 +5,7 @@
 #![allow(dead_code)]
 
 pub mod curves;
+pub mod exact;
 
 use graspfn::geom::{dir, dir_deriv, lift_into, wrap, Point, Vec2};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
