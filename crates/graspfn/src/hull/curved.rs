@@ -373,7 +373,9 @@ fn clean(edges: Vec<HEdge>, tol: &Tolerance) -> Chain {
     let mut out: Vec<HEdge> = Vec::with_capacity(edges.len());
     for e in edges {
         if let HEdge::Seg(a, b) = e {
-            if (b - a).hypot() <= tol.join {
+            // Only segments within rounding of nothing: a thin part's width (1e-9 of its
+            // length) is a real edge.
+            if (b - a).hypot() <= tol.point {
                 continue;
             }
             if let Some(HEdge::Seg(p, q)) = out.last_mut() {

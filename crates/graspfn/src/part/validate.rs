@@ -15,6 +15,9 @@ use crate::part::mass::loop_moments;
 use crate::part::simple::find_crossing_in;
 use crate::tolerance::Tolerance;
 
+/// A part must span at least this many ulps of its largest coordinate.
+const MIN_ULPS: f64 = 4096.0;
+
 /// Parts whose size is below this are validated scaled up by a power of two.
 const TINY_PART: f64 = 1e-100;
 
@@ -149,6 +152,20 @@ impl Part {
                 tolerance: Tolerance::for_size(size),
                 ..part
             });
+        }
+        // A part whose whole extent is a few thousand ulps of its coordinates has no shape
+        // that doubles can hold to the promised precision.
+        let reach = lo.x.abs().max(lo.y.abs()).max(hi.x.abs()).max(hi.y.abs());
+        let ulp = reach * f64::EPSILON;
+        if size < MIN_ULPS * ulp {
+            return Err(PartError::new(
+                outline_prefix,
+                format!(
+                    "the part is {size:e} across but lies {reach:e} from the origin, where \
+                     doubles hold a coordinate only to {ulp:.1e}: its shape is not there to \
+                     analyse to 1e-9 of its size (move it nearer the origin)"
+                ),
+            ));
         }
         let tolerance = Tolerance::for_size(size);
 

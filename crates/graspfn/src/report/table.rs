@@ -10,7 +10,12 @@ use crate::report::plot::{plural, unit};
 use crate::transfer::{PieceKind, Transfer};
 use std::fmt::Write;
 
+/// A length for people: four decimals, or five significant digits where four decimals
+/// would show nothing (a part of 1e-120 is as much a part as one of 1).
 fn num(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && x.abs() < 1e-3 {
+        return format!("{x:.4e}");
+    }
     let s = format!("{x:.4}");
     if s == "-0.0000" {
         "0.0000".into()
