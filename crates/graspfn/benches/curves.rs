@@ -45,7 +45,20 @@ fn scaling(c: &mut Criterion) {
         }
         g.finish();
     }
-    let a = analyze(&flower(1000)).expect("analysis");
+    let part = flower(1000);
+    let a = analyze(&part).expect("analysis");
+    c.bench_function(
+        "verify analysis and both plans, flower of 1000 cubics",
+        |b| {
+            b.iter(|| {
+                let checked = graspfn::verify::check(&part, &a).expect("agrees");
+                (
+                    checked.plan(PlanKind::Squeeze).expect("plan"),
+                    checked.plan(PlanKind::PushGrasp).expect("plan"),
+                )
+            })
+        },
+    );
     c.bench_function("plan squeeze+push-grasp, flower of 1000 cubics", |b| {
         b.iter(|| {
             (

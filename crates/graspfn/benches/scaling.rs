@@ -43,6 +43,27 @@ fn scaling(c: &mut Criterion) {
     }
     g.finish();
 
+    // The independent check (graspfn::verify) of the analysis and of both plans: what
+    // the command line adds to every part.
+    let mut g = c.benchmark_group("verify");
+    for &n in &[1_000usize, 100_000, 1_000_000] {
+        let part = ellipse_polygon(n, 7);
+        let a = analyze(&part).expect("analysis");
+        if n >= 100_000 {
+            g.sample_size(10).measurement_time(Duration::from_secs(8));
+        }
+        g.bench_with_input(BenchmarkId::from_parameter(n), &(part, a), |b, (p, a)| {
+            b.iter(|| {
+                let checked = graspfn::verify::check(p, a).expect("agrees");
+                (
+                    checked.plan(PlanKind::Squeeze).expect("plan"),
+                    checked.plan(PlanKind::PushGrasp).expect("plan"),
+                )
+            })
+        });
+    }
+    g.finish();
+
     let part = ellipse_polygon(1000, 11);
     c.bench_function("analyze+plan squeeze+push-grasp, 1000 vertices", |b| {
         b.iter(|| {

@@ -275,19 +275,15 @@ impl RationalBezier {
             (0..n).collect()
         };
         let p0 = proj(&self.ctrl[idx[0]]);
-        let size = self
-            .ctrl
-            .iter()
-            .map(|c| {
-                let q = proj(c);
-                q.x.abs().max(q.y.abs())
-            })
-            .fold(0.0, f64::max);
-        let noise = 16.0 * n as f64 * f64::EPSILON * size;
         let mut fallback = None;
         for &i in &idx[1..] {
             let q = proj(&self.ctrl[i]);
             let v = q - p0;
+            // Rounding of de Casteljau's splits: a few ulps per level of the coordinates.
+            let noise = 16.0
+                * n as f64
+                * f64::EPSILON
+                * p0.x.abs().max(p0.y.abs()).max(q.x.abs()).max(q.y.abs());
             if v.x.abs().max(v.y.abs()) > noise {
                 return if at_end { -v } else { v };
             }

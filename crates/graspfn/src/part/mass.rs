@@ -61,8 +61,11 @@ pub fn arc_moments(a: &Arc, o: Point) -> (f64, Vec2) {
         Arc::Segment { from, to } => return segment_moments(*from - o, *to - o),
         Arc::Bezier(b) => {
             let g = |b: &RationalBezier, t: f64| {
-                let (p, n) = b.point_tangent(t);
-                let w = b.homogeneous(t)[2];
+                // One de Casteljau pass for the point, the hodograph and the weight.
+                let (h, d) = b.eval_deriv(t);
+                let w = h[2];
+                let p = Point::new(h[0] / w, h[1] / w);
+                let n = Vec2::new(d[0] * w - h[0] * d[2], d[1] * w - h[1] * d[2]);
                 f(p, n / (w * w))
             };
             if b.is_polynomial() {
