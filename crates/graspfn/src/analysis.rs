@@ -146,6 +146,9 @@ fn hull_to_file(hull: &Hull, frame: &Frame) -> Hull {
 
 /// Extrema mapped back into the file's frame: values, contact points, the center.
 fn extrema_to_file(mut e: Extrema, frame: &Frame) -> Extrema {
+    if *frame == Frame::IDENTITY {
+        return e;
+    }
     if let extrema::Which::Radius(c) = e.which {
         e.which = extrema::Which::Radius(frame.to_file(c));
     }
@@ -169,10 +172,22 @@ fn strictly_inside(hull: &Hull, p: Point) -> bool {
     let n = hull.len();
     let curved = hull.edges.iter().any(|e| matches!(e, Edge::Arc(_)));
     if !curved {
-        return (0..n).all(|i| {
-            let (a, b) = hull.edge_ends(i);
-            geom::orient(a, b, p) > 0.0
-        });
+        // The wedge from vertex 0 that holds p, by binary search, then its edge: O(log n)
+        // exact orientations.
+        let v = &hull.vertices;
+        if n < 3 || geom::orient(v[0], v[1], p) <= 0.0 || geom::orient(v[n - 1], v[0], p) <= 0.0 {
+            return false;
+        }
+        let (mut lo, mut hi) = (1, n - 1);
+        while hi - lo > 1 {
+            let mid = (lo + hi) / 2;
+            if geom::orient(v[0], v[mid], p) > 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        return geom::orient(v[lo], v[hi], p) > 0.0;
     }
     let scale = hull
         .vertices

@@ -150,12 +150,9 @@ impl Frame {
 impl Part {
     /// The part's own frame ([`Frame`]).
     pub fn own_frame(&self) -> Frame {
-        let (lo, hi) = crate::geom::bounding_box(
-            self.outline
-                .arcs
-                .iter()
-                .flat_map(|a| [a.start(), a.point(0.5)]),
-        );
+        // The arcs' ends are enough: the frame need only be near the part, its scale
+        // within a factor of the size.
+        let (lo, hi) = crate::geom::bounding_box(self.outline.arcs.iter().map(Arc::start));
         Frame::of_box(lo, hi)
     }
 

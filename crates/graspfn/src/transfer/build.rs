@@ -156,7 +156,7 @@ fn symmetry_of(pieces: &[TransferPiece], period: f64) -> (f64, f64) {
         d.min(period - d)
     };
     // The largest mismatch of the pieces shifted by `shift` places and `t`, or None
-    // where their kinds differ.
+    // where their kinds differ or it exceeds the tolerance.
     let mismatch = |shift: usize, t: f64| -> Option<f64> {
         let mut worst = 0.0f64;
         for i in 0..k {
@@ -172,12 +172,14 @@ fn symmetry_of(pieces: &[TransferPiece], period: f64) -> (f64, f64) {
                 }
                 _ => return None,
             }
+            // Most shifts fail at their first pieces: stop there.
+            if worst > SYMMETRY {
+                return None;
+            }
         }
         Some(worst)
     };
-    let t = cyclic_symmetry(k, period, |shift, t| {
-        mismatch(shift, t).is_some_and(|w| w <= SYMMETRY)
-    });
+    let t = cyclic_symmetry(k, period, |shift, t| mismatch(shift, t).is_some());
     let m = (period / t).round() as usize;
     let error = if m > 1 {
         mismatch(k / m, t).unwrap_or(0.0)
