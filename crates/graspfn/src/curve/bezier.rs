@@ -152,13 +152,7 @@ impl RationalBezier {
             let (x2, y2) = (x1.derivative(), y1.derivative());
             return x1.mul(&y2).sub(&y1.mul(&x2)).scale(w.signum());
         }
-        let [x, y, w] = self.coordinates();
-        let (x1, y1, w1) = (x.derivative(), y.derivative(), w.derivative());
-        let (x2, y2, w2) = (x1.derivative(), y1.derivative(), w1.derivative());
-        let a = x.mul(&y1.mul(&w2).sub(&w1.mul(&y2)));
-        let b = y.mul(&x1.mul(&w2).sub(&w1.mul(&x2)));
-        let c = w.mul(&x1.mul(&y2).sub(&y1.mul(&x2)));
-        a.sub(&b).add(&c)
+        self.rational_curvature_polynomial()
     }
 
     /// `det(H, H', H'') = W³ (P' × P'')` for every curve, polynomial or not: the
