@@ -576,3 +576,20 @@ fn dense_extrema_are_drawn_at_the_pictures_resolution() {
         "long tables say how many rows were left off"
     );
 }
+
+#[test]
+fn a_unit_that_is_markup_is_escaped_in_the_page() {
+    let part = read::json::parse_part(
+        r#"{"name": "t", "units": "<script>alert(1)</script>", "polygon": [[0,0],[2,0],[1,1]]}"#,
+    )
+    .expect("reads");
+    let a = analyze(&part).expect("analysis");
+    let r = build_report(&part, &a, &ReportOptions::default());
+    for (name, text) in &r.files {
+        assert!(
+            !text.contains("<script>alert"),
+            "{name} carries the unit as markup"
+        );
+    }
+    assert!(r.file("index.html").unwrap().contains("&lt;script&gt;"));
+}

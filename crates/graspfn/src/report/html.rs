@@ -189,7 +189,9 @@ pub fn index_html(
     pictures: &Pictures,
 ) -> String {
     let r = analysis_report(a);
-    let u = unit(a);
+    // The unit is the file's text, like its name: escaped (a unit of
+    // `<script>…</script>` ran on the server's origin).
+    let u = esc(&unit(a));
     let mut s = String::with_capacity(64 * 1024);
     let _ = writeln!(
         s,
@@ -198,8 +200,7 @@ pub fn index_html(
          <h1>{n}</h1>",
         n = esc(&a.name)
     );
-    let _ =
-        writeln!(
+    let _ = writeln!(
         s,
         "<p>Convex hull of {} vertices, perimeter {}{u}; center of mass ({}, {}){u}; area {}{}. \
          Angles are jaw directions θ in degrees, counterclockwise, in the part's own frame \
@@ -209,7 +210,10 @@ pub fn index_html(
         num(r.center_of_mass[0], 4),
         num(r.center_of_mass[1], 4),
         num(r.area, 4),
-        a.units.as_ref().map(|u| format!(" {u}²")).unwrap_or_default()
+        a.units
+            .as_ref()
+            .map(|u| format!(" {}²", esc(u)))
+            .unwrap_or_default()
     );
     let plan_line = |p: &Result<Plan, NoPlan>, what: &str| match p {
         Ok(p) => format!(
