@@ -60,3 +60,9 @@ pub enum Error {
     #[error("analysis failed: {0}")]
     Analysis(#[from] AnalysisError),
 }
+
+/// The analysis (or a plan) and the part itself disagree, by the independent check of
+/// `graspfn::verify`: graspfn refuses to answer.
+#[derive(Clone, Debug, Error, PartialEq, Eq)]
+#[error("the analysis and its independent check disagree: {0}")]
+pub struct Disagreement(pub String);

@@ -5,10 +5,10 @@
 //! the middle of every run and on a grid of the whole period. A certain sign that
 //! contradicts the report, or a value that differs from the part's, is a disagreement.
 
+use crate::error::Disagreement;
 use crate::extrema::{Extrema, Kind, Which};
 use crate::geom::{normal_of_jaw, Point, HALF_TURN};
 use crate::verify::support::Oracle;
-use crate::verify::Disagreement;
 
 /// Grid probes per period, beside those of every run.
 pub const GRID: usize = 512;

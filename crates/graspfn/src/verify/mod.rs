@@ -28,10 +28,7 @@ use crate::part::frame::Frame;
 use crate::plan::{Plan, PlanKind};
 use support::Oracle;
 
-/// The analysis (or a plan) and the part itself disagree: graspfn refuses to answer.
-#[derive(Clone, Debug, thiserror::Error, PartialEq, Eq)]
-#[error("the analysis and its independent check disagree: {0}")]
-pub struct Disagreement(pub String);
+pub use crate::error::Disagreement;
 
 /// What the check of an analysis did.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -11,10 +11,10 @@
 //! is run with exact actions and with several patterns of action errors up to the
 //! plan's margin.
 
+use crate::error::Disagreement;
 use crate::extrema::Extrema;
 use crate::plan::{Plan, PlanKind};
 use crate::verify::extrema::{claimed_runs, ClaimedRun};
-use crate::verify::Disagreement;
 use std::f64::consts::{PI, TAU};
 
 /// Initial world rotations on the grid, over a whole turn.
