@@ -378,7 +378,7 @@
       '<tr><th>final jaw direction θ</th><td class="num final">' + fmt(p.final_deg) + '°</td></tr>' +
       '<tr><th>oriented up to</th><td class="num">' + trim(p.symmetry_deg) + '°</td></tr>' +
       '<tr><th>margin</th><td class="num">±' + fmt(p.margin_deg) + '° per action</td></tr>' +
-      '<tr><th>verified</th><td>' + (p.verified ? 'yes: every initial orientation propagated' : 'NO') + '</td></tr></tbody></table>';
+      '<tr><th>verified</th><td>' + (p.verified ? 'yes: propagated through its transfer function, and simulated on the part by the independent check' : 'NO') + '</td></tr></tbody></table>';
     const period = p.kind === 'squeeze' ? 180 : 360;
     s += '<table class="stages"><thead><tr><th>action</th><th>gripper α (°)</th><th>interval (°)</th><th>before (width °)</th><th>after (width °)</th></tr></thead><tbody>';
     p.stages.forEach((st, i) => {

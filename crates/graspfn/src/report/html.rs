@@ -154,7 +154,7 @@ fn plan_section(s: &mut String, title: &str, plan: &Result<Plan, NoPlan>) {
                 num(r.symmetry_deg, 4),
                 deg2(r.margin_deg),
                 if r.verified {
-                    "yes: every initial orientation propagated"
+                    "yes: propagated through its transfer function, and simulated on the part by the independent check"
                 } else {
                     "NO"
                 }

@@ -166,7 +166,7 @@ pub fn plan_table(name: &str, p: &Plan) -> String {
         s,
         "  verified: {}",
         if p.verified {
-            "yes (every initial orientation propagated)"
+            "yes (propagated through its transfer function, and simulated on the part by the independent check)"
         } else {
             "NO"
         }
