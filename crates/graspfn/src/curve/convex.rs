@@ -273,30 +273,8 @@ impl ConvexArc {
                     if b - a <= 1e-12 {
                         return (a, b);
                     }
-                    let (mut l, mut m) = (a, t);
-                    for _ in 0..64 {
-                        let c = 0.5 * (l + m);
-                        if c <= l || c >= m {
-                            break;
-                        }
-                        if self.turn_sign(tau, c) == -1 {
-                            l = c;
-                        } else {
-                            m = c;
-                        }
-                    }
-                    let (mut n, mut r) = (t, b);
-                    for _ in 0..64 {
-                        let c = 0.5 * (n + r);
-                        if c <= n || c >= r {
-                            break;
-                        }
-                        if self.turn_sign(tau, c) == 1 {
-                            r = c;
-                        } else {
-                            n = c;
-                        }
-                    }
+                    let l = narrow(a, t, |c| self.turn_sign(tau, c) == -1).0;
+                    let r = narrow(t, b, |c| self.turn_sign(tau, c) != 1).1;
                     return (l, r);
                 }
             }
@@ -383,6 +361,24 @@ impl ConvexArc {
     }
 }
 
+/// Bisection of `[lo, hi]` to the boundary of a predicate that holds at `lo` and not at
+/// `hi` (assumed), down to adjacent doubles: the last point where it holds and the first
+/// where it does not.
+fn narrow(mut lo: f64, mut hi: f64, holds: impl Fn(f64) -> bool) -> (f64, f64) {
+    for _ in 0..64 {
+        let c = 0.5 * (lo + hi);
+        if c <= lo || c >= hi {
+            break;
+        }
+        if holds(c) {
+            lo = c;
+        } else {
+            hi = c;
+        }
+    }
+    (lo, hi)
+}
+
 /// `H(t)` and `H'(t)` of a rational Bézier curve in double-double (de Casteljau on the
 /// exact control points).
 fn homogeneous_dd(b: &RationalBezier, t: Dd) -> ([Dd; 3], [Dd; 3]) {
@@ -420,4 +416,47 @@ fn range_with_error(p: &Bernstein) -> (f64, f64) {
     let (lo, hi) = p.range();
     let e = error_bound(p.max_abs(), p.degree());
     (lo - e, hi + e)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::curve::piece::ParamMap;
+
+    #[test]
+    fn the_support_point_in_double_double_is_exact_where_doubles_round() {
+        // The parabola (t, t²): its tangent is (1, 2t), so the direction (1, s) is taken
+        // at t = s/2 exactly (a halving), at the point (t, t²), whose square doubles
+        // round and double-double does not.
+        let bez = RationalBezier::from_points(&[
+            Point::new(0.0, 0.0),
+            Point::new(0.5, 0.0),
+            Point::new(1.0, 1.0),
+        ]);
+        let source = Source {
+            arc: 0,
+            origin: crate::curve::arc::ArcOrigin {
+                index: 0,
+                reversed: false,
+            },
+            map: ParamMap::Affine { s0: 0.0, s1: 1.0 },
+        };
+        let arc = ConvexArc::new(bez, None, source);
+        let s = 0.6;
+        let tau = Vec2::new(1.0, s);
+        let t = s / 2.0;
+        let bracket = arc.tangent_bracket(tau, 0.0, 1.0);
+        assert!(bracket.0 <= t && t <= bracket.1, "{bracket:?}");
+        let (p, err) = arc.precise_support(tau, bracket);
+        let want = Dd::from(t) * Dd::from(t);
+        assert!(
+            (p[0] - Dd::from(t)).to_f64().abs() <= err.max(1e-30),
+            "{p:?}"
+        );
+        assert!(
+            (p[1] - want).to_f64().abs() <= err.max(1e-30),
+            "{p:?} vs {want:?}"
+        );
+        assert!(err < 1e-28, "{err}");
+    }
 }

@@ -67,20 +67,6 @@ impl Dd {
         self.hi + self.lo
     }
 
-    /// `a · b` for two doubles, exactly.
-    #[inline]
-    pub fn prod(a: f64, b: f64) -> Dd {
-        let (p, e) = two_prod(a, b);
-        Dd { hi: p, lo: e }
-    }
-
-    /// `a − b` for two doubles, exactly.
-    #[inline]
-    pub fn diff(a: f64, b: f64) -> Dd {
-        let (s, e) = two_sum(a, -b);
-        Dd { hi: s, lo: e }
-    }
-
     /// `self · x` for a double `x`.
     #[inline]
     pub fn scale(self, x: f64) -> Dd {
@@ -98,16 +84,6 @@ impl Dd {
         let q3 = r.hi / other.hi;
         let (hi, lo) = quick_two_sum(q1, q2);
         Dd { hi, lo } + Dd::from(q3)
-    }
-
-    /// The absolute value.
-    #[inline]
-    pub fn abs(self) -> Dd {
-        if self.hi < 0.0 {
-            -self
-        } else {
-            self
-        }
     }
 }
 
@@ -153,20 +129,6 @@ impl Mul for Dd {
     }
 }
 
-/// `p(t)` of a polynomial in Bernstein form with double coefficients, in double-double
-/// (de Casteljau).
-pub fn bernstein_eval(c: &[f64], t: Dd) -> Dd {
-    let s = Dd::from(1.0) - t;
-    let mut b: Vec<Dd> = c.iter().copied().map(Dd::from).collect();
-    let n = b.len();
-    for r in 1..n {
-        for i in 0..n - r {
-            b[i] = s * b[i] + t * b[i + 1];
-        }
-    }
-    b.first().copied().unwrap_or_default()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -182,15 +144,5 @@ mod tests {
         let third = Dd::from(1.0).quotient(Dd::from(3.0));
         let back = third.scale(3.0) - Dd::from(1.0);
         assert!(back.to_f64().abs() < 1e-31, "{back:?}");
-    }
-
-    #[test]
-    fn bernstein_evaluation_matches_the_power_form() {
-        // (t − 1/4)² in Bernstein form: 1/16, −3/16, 9/16 (exact doubles); at
-        // t = 1/4 + 2⁻⁷⁰ it is 2⁻¹⁴⁰, where doubles give a rounding error of 1e-17.
-        let c = [0.0625, -0.1875, 0.5625];
-        let t = Dd::from(0.25) + Dd::from(2f64.powi(-70));
-        let v = bernstein_eval(&c, t);
-        assert!((v.to_f64() - 2f64.powi(-140)).abs() < 1e-45, "{v:?}");
     }
 }

@@ -504,10 +504,25 @@ fn refine(pair: &Pair, mut l: Node, mut r: Node, span: &Span) -> (f64, f64) {
     band(pair, l, r, span)
 }
 
-/// Bisection on certain signs between `l` and `r`, down to [`ROOT_WIDTH`] or to the band
-/// where rounding hides the sign, which is then narrowed from both sides.
-fn band(pair: &Pair, mut l: Node, mut r: Node, span: &Span) -> (f64, f64) {
+/// Bisection between `l` and `r` (certain, opposite signs) to the band where rounding
+/// hides the sign: its left edge is the last node of `l`'s sign, its right edge the first
+/// of `r`'s, each found to [`ROOT_WIDTH`] (a simple root leaves no band: both edges meet).
+fn band(pair: &Pair, l: Node, r: Node, span: &Span) -> (f64, f64) {
     let sl = l.sign();
+    let a = narrow(pair, l, r, span, |n| n.sign() == sl).0;
+    let d = narrow(pair, a, r, span, |n| n.sign() != -sl).1;
+    (0.5 * (a.phi + d.phi), d.phi - a.phi)
+}
+
+/// Bisection of the normals between `l` and `r` to the boundary of a predicate that holds
+/// at `l` and not at `r`, down to [`ROOT_WIDTH`].
+fn narrow(
+    pair: &Pair,
+    mut l: Node,
+    mut r: Node,
+    span: &Span,
+    holds: impl Fn(&Node) -> bool,
+) -> (Node, Node) {
     for _ in 0..80 {
         if r.phi - l.phi <= ROOT_WIDTH {
             break;
@@ -516,41 +531,11 @@ fn band(pair: &Pair, mut l: Node, mut r: Node, span: &Span) -> (f64, f64) {
         if m.phi <= l.phi || m.phi >= r.phi {
             break;
         }
-        match m.sign() {
-            s if s == sl => l = m,
-            0 => {
-                // The band: its left edge between l and m, its right edge between m
-                // and r.
-                let (mut a, mut b) = (l, m);
-                for _ in 0..60 {
-                    let c = pair.middle(&a, &b, span);
-                    if c.phi <= a.phi || c.phi >= b.phi {
-                        break;
-                    }
-                    if c.sign() == sl {
-                        a = c;
-                    } else {
-                        b = c;
-                    }
-                }
-                let (mut c, mut d) = (m, r);
-                for _ in 0..60 {
-                    let e = pair.middle(&c, &d, span);
-                    if e.phi <= c.phi || e.phi >= d.phi {
-                        break;
-                    }
-                    if e.sign() == -sl {
-                        d = e;
-                    } else {
-                        c = e;
-                    }
-                }
-                l = a;
-                r = d;
-                break;
-            }
-            _ => r = m,
+        if holds(&m) {
+            l = m;
+        } else {
+            r = m;
         }
     }
-    (0.5 * (l.phi + r.phi), r.phi - l.phi)
+    (l, r)
 }

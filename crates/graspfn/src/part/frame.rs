@@ -15,7 +15,7 @@
 //! then stay exactly as given.
 
 use crate::curve::arc::{Arc, CircularArc, RationalBezier};
-use crate::geom::{Point, Vec2};
+use crate::geom::Point;
 use crate::part::boundary::{Loop, Part};
 use crate::tolerance::Tolerance;
 
@@ -132,18 +132,18 @@ impl Frame {
         }
     }
 
+    /// Arcs into the part's frame.
+    pub fn arcs_to_local(&self, arcs: &[Arc]) -> Vec<Arc> {
+        arcs.iter().map(|a| self.arc(a)).collect()
+    }
+
     /// A loop into the part's frame.
     pub fn loop_to_local(&self, l: &Loop) -> Loop {
         Loop {
-            arcs: l.arcs.iter().map(|a| self.arc(a)).collect(),
+            arcs: self.arcs_to_local(&l.arcs),
             polygonal: l.polygonal,
             origin: l.origin.clone(),
         }
-    }
-
-    /// A vector (a difference of points) into the part's frame.
-    pub fn vector_to_local(&self, v: Vec2) -> Vec2 {
-        v * self.scale
     }
 }
 

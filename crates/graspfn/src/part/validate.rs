@@ -125,14 +125,7 @@ impl Part {
                 LoopInput::Polygon(p) => {
                     LoopInput::Polygon(p.iter().map(|&q| up.to_local(q)).collect())
                 }
-                LoopInput::Arcs(a) => LoopInput::Arcs(
-                    up.loop_to_local(&Loop {
-                        arcs: a,
-                        polygonal: false,
-                        origin: vec![],
-                    })
-                    .arcs,
-                ),
+                LoopInput::Arcs(a) => LoopInput::Arcs(up.arcs_to_local(&a)),
             };
             let part = Part::new(
                 name,

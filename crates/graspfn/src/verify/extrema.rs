@@ -7,7 +7,7 @@
 
 use crate::error::Disagreement;
 use crate::extrema::{Extrema, Kind, Which};
-use crate::geom::{normal_of_jaw, Point, HALF_TURN};
+use crate::geom::{normal_of_jaw, Point};
 use crate::verify::support::Oracle;
 
 /// Grid probes per period, beside those of every run.
@@ -129,11 +129,7 @@ pub fn check(oracle: &Oracle, e: &Extrema, center: Option<Point>) -> Result<usiz
             }
             if s != 0 && run.sign == 0 {
                 // A ramp: the slope may be no more than the ramps' own tolerance.
-                let phi = normal_of_jaw(theta);
-                let a = oracle.support(phi);
-                let b = center.unwrap_or_else(|| oracle.support(phi + HALF_TURN));
-                let slope = (a - b).dot(crate::geom::dir_deriv(phi));
-                if slope.abs() > RAMP * oracle.size {
+                if oracle.slope(normal_of_jaw(theta), center).abs() > RAMP * oracle.size {
                     return Err(contradiction(run, theta, s));
                 }
             }

@@ -130,9 +130,7 @@ impl Oracle {
     /// The certified sign of the slope at normal `phi`: `d'` where `center` is `None`,
     /// `r'` about `center` otherwise; 0 where rounding hides it.
     pub fn slope_sign(&self, phi: f64, center: Option<Point>) -> i8 {
-        let a = self.support(phi);
-        let b = center.unwrap_or_else(|| self.support(phi + HALF_TURN));
-        let v = (a - b).dot(dir_deriv(phi));
+        let v = self.slope(phi, center);
         if v > self.slope_err {
             1
         } else if v < -self.slope_err {
@@ -140,6 +138,14 @@ impl Oracle {
         } else {
             0
         }
+    }
+
+    /// The slope at normal `phi`: `d'(φ) = (A − B)·u'(φ)`, or `r'(φ) = (A − c)·u'(φ)`
+    /// about `center`.
+    pub fn slope(&self, phi: f64, center: Option<Point>) -> f64 {
+        let a = self.support(phi);
+        let b = center.unwrap_or_else(|| self.support(phi + HALF_TURN));
+        (a - b).dot(dir_deriv(phi))
     }
 
     /// `d(φ)` or `r(φ)` (in normal angles).
