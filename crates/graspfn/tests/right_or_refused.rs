@@ -627,16 +627,11 @@ fn parts_with_ramps_get_their_shortest_plans() {
         if name == "quarter disc" {
             assert_eq!(plan.actions.len(), 4, "{:?}", plan.actions);
         }
-        // No shorter squeeze plan among actions on a 0.5° grid, each with 1e-6 rad of room.
-        let shortest = shortest_plan(&d, PI, 0.5 * DEG, plan.actions.len() - 1, plan.symmetry);
-        assert!(
-            shortest.is_none_or(|s| s >= plan.actions.len()),
-            "{name}: a plan of {shortest:?} actions beats graspfn's {}",
-            plan.actions.len()
-        );
-        // And the search, which can fail, does find one as short as graspfn's.
-        let found = shortest_plan(&d, PI, 0.5 * DEG, plan.actions.len(), plan.symmetry);
-        assert_eq!(found, Some(plan.actions.len()), "{name}");
+        // The shortest squeeze plan among actions on a 0.5° grid, each input with 1e-6 rad
+        // of room, is as long as graspfn's: none shorter (the search returns the first
+        // length that works), and one as short (the search can fail).
+        let shortest = shortest_plan(&d, PI, 0.5 * DEG, plan.actions.len(), plan.symmetry);
+        assert_eq!(shortest, Some(plan.actions.len()), "{name}");
     }
 }
 
