@@ -191,6 +191,20 @@ impl Svg {
         );
     }
 
+    /// The picture's heading, top left.
+    pub fn heading(&mut self, title: &str) {
+        self.text((20.0, 26.0), title, "font-size=\"16\" font-weight=\"bold\"");
+    }
+
+    /// A note in small muted type at `p`.
+    pub fn note(&mut self, p: (f64, f64), s: &str) {
+        self.text(
+            p,
+            s,
+            &format!("font-size=\"12\" fill=\"{}\"", colour::MUTED),
+        );
+    }
+
     /// The finished document.
     pub fn finish(self) -> String {
         let mut out = String::with_capacity(self.buf.len() + 512);

@@ -199,7 +199,7 @@ pub(super) fn no_plan_svg(a: &Analysis, title: &str, fname: &str, reason: &str) 
         title,
         &format!("No {fname} plan exists for this part: {reason}"),
     );
-    svg.text((20.0, 26.0), title, "font-size=\"16\" font-weight=\"bold\"");
+    svg.heading(title);
     svg.open(&format!(
         "class=\"no-plan\" data-plan=\"{fname}\" data-reason=\"{}\"",
         esc(reason)
@@ -227,10 +227,9 @@ pub(super) fn no_plan_svg(a: &Analysis, title: &str, fname: &str, reason: &str) 
         svg.text((44.0, y), l, "font-size=\"13\"");
         y += 18.0;
     }
-    svg.text(
+    svg.note(
         (44.0, y + 8.0),
         "The part's analysis, its functions and its transfer functions are in the other pictures.",
-        &format!("font-size=\"12\" fill=\"{}\"", colour::MUTED),
     );
     svg.close();
     svg.finish()

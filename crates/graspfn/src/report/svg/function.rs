@@ -6,12 +6,12 @@ use crate::extrema::{Extrema, Kind};
 use crate::geom::deg;
 use crate::report::json::symmetry_deg;
 use crate::report::plot::{
-    colour, esc, legend, nice_ticks, num, plural, poly_d, simplify, triangle_d, unit, wrap_text,
-    Anchor, Axes, Key, Labels, Svg,
+    colour, legend, nice_ticks, num, plural, poly_d, simplify, triangle_d, unit, wrap_text, Anchor,
+    Axes, Key, Labels, Svg,
 };
 use crate::report::svg::common::{
-    ang, degree_ticks, extremum_attrs, extremum_colour, full, windows, Px, LABEL_LIMIT, MARK_LIMIT,
-    PIXEL_TOL,
+    ang, degree_ticks, extremum_attrs, extremum_colour, extremum_title, full, windows, Px,
+    LABEL_LIMIT, MARK_LIMIT, PIXEL_TOL,
 };
 use std::fmt::Write;
 
@@ -41,11 +41,7 @@ fn dense_extrema(svg: &mut Svg, e: &Extrema, fname: &str, ax: &Axes) {
         num(deg(e.period) / e.extrema.len() as f64, 3)
     );
     for (k, line) in wrap_text(&note, 100).iter().enumerate() {
-        svg.text(
-            (ax.left + 8.0, ax.top + 16.0 + 15.0 * k as f64),
-            line,
-            &format!("font-size=\"12\" fill=\"{}\"", colour::MUTED),
-        );
+        svg.note((ax.left + 8.0, ax.top + 16.0 + 15.0 * k as f64), line);
     }
 }
 
@@ -110,12 +106,8 @@ pub fn function_svg(a: &Analysis, which: Function) -> String {
              with their jaw directions."
         ),
     );
-    svg.text(
-        (20.0, 26.0),
-        &title,
-        "font-size=\"16\" font-weight=\"bold\"",
-    );
-    svg.text(
+    svg.heading(&title);
+    svg.note(
         (20.0, 45.0),
         &format!(
             "{} extrem{}, {}; symmetry period {}°",
@@ -124,7 +116,6 @@ pub fn function_svg(a: &Analysis, which: Function) -> String {
             plural(e.ramps.len(), "ramp"),
             num(symmetry_deg(e.period, e.symmetry), 4)
         ),
-        &format!("font-size=\"12\" fill=\"{}\"", colour::MUTED),
     );
 
     // The curve, sampled at four points per pixel and at every extremum and ramp end,
@@ -277,19 +268,7 @@ pub fn function_svg(a: &Analysis, which: Function) -> String {
             let p = ax.p(deg(x.angle), x.value);
             let c = extremum_colour(x.kind);
             svg.open(&extremum_attrs(x, fname));
-            let _ = writeln!(
-                svg,
-                "<title>{} at θ = {}°: {sym} = {}{} ({})</title>",
-                if x.kind == Kind::Max {
-                    "local maximum"
-                } else {
-                    "local minimum"
-                },
-                ang(x.angle, pd),
-                num(x.value, 4),
-                esc(&u),
-                x.contact.kind.name()
-            );
+            extremum_title(&mut svg, a, x, sym, pd);
             if label {
                 svg.line(
                 (p.0, p.1),

@@ -3,7 +3,7 @@
 //! radius extrema as lines from the center of mass (Fig. 14).
 
 use crate::analysis::Analysis;
-use crate::extrema::{Extremum, Kind};
+use crate::extrema::{Extremum, Kind, Ramp};
 use crate::geom::{dir, Point, Vec2, HALF_TURN};
 use crate::part::Part;
 use crate::report::plot::{
@@ -121,20 +121,17 @@ pub fn part_svg(part: &Part, a: &Analysis) -> String {
     let (w, h) = (960.0, 600.0);
     let panel = 440.0;
     let top = 62.0;
+    let title = format!("{}: the part and its extrema", a.name);
     let mut svg = Svg::new(
         w,
         h,
         "part-picture",
-        &format!("{}: the part and its extrema", a.name),
+        &title,
         "Left: the part, its convex hull, center of mass and the contact chord of every \
          diameter extremum (minima solid, maxima dashed), with the jaws at the first minimum. \
          Right: the radius extrema as lines from the center of mass.",
     );
-    svg.text(
-        (20.0, 26.0),
-        &format!("{}: the part and its extrema", a.name),
-        "font-size=\"16\" font-weight=\"bold\"",
-    );
+    svg.heading(&title);
 
     let r_max = max_radius(a);
     let jaw_half = 1.05 * r_max;
@@ -195,11 +192,7 @@ pub fn part_svg(part: &Part, a: &Analysis) -> String {
         } else {
             "jaws at the minima; the jaw pushes along the line".into()
         };
-        svg.text(
-            (x0 + 10.0, y0 + 17.0),
-            &sub,
-            &format!("font-size=\"12\" fill=\"{}\"", colour::MUTED),
-        );
+        svg.note((x0 + 10.0, y0 + 17.0), &sub);
         let px = part_px(&loops, |p| f.px(p));
         let d = loops_d(&px);
         svg.path(
@@ -279,10 +272,9 @@ pub fn part_svg(part: &Part, a: &Analysis) -> String {
         })
         .collect::<Vec<_>>(),
     );
-    svg.text(
+    svg.note(
         (20.0, y + 24.0),
         "Angles are jaw directions θ in the part's frame; each chord or line is perpendicular to the jaws of its extremum.",
-        &format!("font-size=\"12\" fill=\"{}\"", colour::MUTED),
     );
     svg.h = y + 40.0;
     svg.finish()
@@ -351,13 +343,7 @@ fn draw_diameter_marks(
     for &(q0, q1) in chords.iter().flatten() {
         labels.block_line(&[q0, q1], false);
     }
-    let label = a.diameter.extrema.len() <= LABEL_LIMIT;
-    let step = a.diameter.extrema.len().div_ceil(CHORD_LIMIT).max(1);
-    let class = if step > 1 {
-        "extremum-sample"
-    } else {
-        "extremum"
-    };
+    let (label, step, class) = sampling(a.diameter.extrema.len());
     for (x, chord) in a.diameter.extrema.iter().zip(&chords).step_by(step) {
         let Some((q0, q1)) = *chord else { continue };
         let c = extremum_colour(x.kind);
@@ -382,13 +368,30 @@ fn draw_diameter_marks(
     }
 }
 
+/// How many extrema a panel draws: labelled or not, every `step`th, and the class that
+/// says whether all of them are drawn.
+fn sampling(n: usize) -> (bool, usize, &'static str) {
+    let step = n.div_ceil(CHORD_LIMIT).max(1);
+    let class = if step > 1 {
+        "extremum-sample"
+    } else {
+        "extremum"
+    };
+    (n <= LABEL_LIMIT, step, class)
+}
+
+/// Opens the group of a ramp of the diameter or radius function.
+fn open_ramp(svg: &mut Svg, r: &Ramp, fname: &str) {
+    svg.open(&format!(
+        "class=\"ramp\" data-function=\"{fname}\" data-from-deg=\"{}\" data-to-deg=\"{}\"",
+        full(r.from),
+        full(r.to)
+    ));
+}
+
 fn draw_ramps_diameter(svg: &mut Svg, a: &Analysis, f: &Frame) {
     for r in &a.diameter.ramps {
-        svg.open(&format!(
-            "class=\"ramp\" data-function=\"diameter\" data-from-deg=\"{}\" data-to-deg=\"{}\"",
-            full(r.from),
-            full(r.to)
-        ));
+        open_ramp(svg, r, "diameter");
         let k = 48;
         let mut s1 = Vec::with_capacity(k + 1);
         let mut s2 = Vec::with_capacity(k + 1);
@@ -437,11 +440,7 @@ fn draw_radius_marks(
 ) {
     let c = a.center_of_mass;
     for r in &a.radius.ramps {
-        svg.open(&format!(
-            "class=\"ramp\" data-function=\"radius\" data-from-deg=\"{}\" data-to-deg=\"{}\"",
-            full(r.from),
-            full(r.to)
-        ));
+        open_ramp(svg, r, "radius");
         let k = 96;
         let pts: Vec<(f64, f64)> = (0..=k)
             .map(|i| {
@@ -486,13 +485,7 @@ fn draw_radius_marks(
             labels.block_line(&f.pxs(p), true);
         }
     }
-    let label = a.radius.extrema.len() <= LABEL_LIMIT;
-    let step = a.radius.extrema.len().div_ceil(CHORD_LIMIT).max(1);
-    let class = if step > 1 {
-        "extremum-sample"
-    } else {
-        "extremum"
-    };
+    let (label, step, class) = sampling(a.radius.extrema.len());
     for (x, (foot, plate)) in a.radius.extrema.iter().zip(&marks).step_by(step) {
         let q = f.px(*foot);
         let col = extremum_colour(x.kind);

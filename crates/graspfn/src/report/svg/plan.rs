@@ -84,17 +84,13 @@ pub fn plan_svg(
              with a registration mark fixed in the part."
         ),
     );
-    svg.text(
-        (20.0, 26.0),
-        &title,
-        "font-size=\"16\" font-weight=\"bold\"",
-    );
+    svg.heading(&title);
     let acts: Vec<String> = p
         .actions
         .iter()
         .map(|&x| format!("{}°", crate::report::plot::deg2(deg(x))))
         .collect();
-    svg.text(
+    svg.note(
         (20.0, 46.0),
         &format!(
             "{} at world angles {}; oriented up to {}°, margin ±{}° per action, {}",
@@ -108,7 +104,6 @@ pub fn plan_svg(
                 "NOT verified"
             }
         ),
-        &format!("font-size=\"12\" fill=\"{}\"", colour::MUTED),
     );
 
     // The part, drawn once in the defs at the cells' scale, about its center of mass:
@@ -189,11 +184,7 @@ pub fn plan_svg(
         let y = head + row_h * r as f64 + 0.5 * cell;
         if r == 0 {
             svg.text((20.0, y - 6.0), "start", "font-weight=\"bold\"");
-            svg.text(
-                (20.0, y + 12.0),
-                "the part at φ₀",
-                &format!("font-size=\"12\" fill=\"{}\"", colour::MUTED),
-            );
+            svg.note((20.0, y + 12.0), "the part at φ₀");
         } else {
             svg.text(
                 (20.0, y - 6.0),

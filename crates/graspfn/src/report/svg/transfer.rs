@@ -10,7 +10,7 @@ use crate::report::plot::{
     colour, legend, n1, num, plural, poly_d, simplify, wrap_text, Anchor, Axes, Key, Labels, Svg,
 };
 use crate::report::svg::common::{ang, degree_ticks, full, snap, windows, Px, PIXEL_TOL};
-use crate::transfer::{PieceKind, Transfer, TransferKind};
+use crate::transfer::{PieceKind, Transfer, TransferKind, TransferPiece};
 use std::fmt::Write;
 
 fn transfer_of(a: &Analysis, kind: TransferKind) -> &Transfer {
@@ -30,6 +30,21 @@ const PIECE_LABEL_LIMIT: usize = 16;
 /// staircase simplified to the picture's resolution, not one by one.
 const PIECE_LIMIT: usize = 270;
 
+/// A piece's graph in the picture, one segment a window of [`windows`]: the window
+/// `(x0, x1, shift)` (radians) and its ends in pixels.
+fn segments(piece: &TransferPiece, period: f64, ax: &Axes) -> Vec<((f64, f64, f64), Px, Px)> {
+    windows(piece.from, piece.to, period)
+        .into_iter()
+        .map(|(x0, x1, s)| {
+            let (y0, y1) = match piece.kind {
+                PieceKind::Step { to } => (snap(to, period), snap(to, period)),
+                PieceKind::Ramp => (x0, x1),
+            };
+            ((x0, x1, s), ax.p(deg(x0), deg(y0)), ax.p(deg(x1), deg(y1)))
+        })
+        .collect()
+}
+
 /// Pieces too dense to draw one by one: the graph as polylines (steps joined by their
 /// jumps where these are under 12 px, broken elsewhere), simplified to the picture.
 fn dense_pieces(svg: &mut Svg, f: &Transfer, ax: &Axes) {
@@ -48,12 +63,7 @@ fn dense_pieces(svg: &mut Svg, f: &Transfer, ax: &Axes) {
     let mut lines: Vec<Vec<Px>> = Vec::new();
     let mut cur: Vec<Px> = Vec::new();
     for piece in &f.pieces {
-        for (x0, x1, _) in windows(piece.from, piece.to, period) {
-            let (y0, y1) = match piece.kind {
-                PieceKind::Step { to } => (snap(to, period), snap(to, period)),
-                PieceKind::Ramp => (x0, x1),
-            };
-            let (p0, p1) = (ax.p(deg(x0), deg(y0)), ax.p(deg(x1), deg(y1)));
+        for (_, p0, p1) in segments(piece, period, ax) {
             if let Some(&last) = cur.last() {
                 let (dx, dy): (f64, f64) = (p0.0 - last.0, p0.1 - last.1);
                 if dx.abs() > 0.5 || dy.abs() > 12.0 {
@@ -77,13 +87,12 @@ fn dense_pieces(svg: &mut Svg, f: &Transfer, ax: &Axes) {
         ),
     );
     svg.close();
-    svg.text(
+    svg.note(
         (ax.left + 8.0, ax.bottom() - 10.0),
         &format!(
             "{} pieces, too dense to draw one by one: the staircase at the picture's resolution",
             f.pieces.len()
         ),
-        &format!("font-size=\"12\" fill=\"{}\"", colour::MUTED),
     );
 }
 
@@ -116,19 +125,14 @@ pub fn transfer_svg(
              that the planner chose shaded."
         ),
     );
-    svg.text(
-        (20.0, 26.0),
-        &title,
-        "font-size=\"16\" font-weight=\"bold\"",
-    );
-    svg.text(
+    svg.heading(&title);
+    svg.note(
         (20.0, 45.0),
         &format!(
             "{}; symmetry period {}°",
             plural(f.pieces.len(), "piece"),
             num(symmetry_deg(f.period, f.symmetry), 4)
         ),
-        &format!("font-size=\"12\" fill=\"{}\"", colour::MUTED),
     );
     // The planner's intervals: the stages whose interval is narrower than the
     // symmetry period (the first action takes every orientation).
@@ -263,12 +267,7 @@ pub fn transfer_svg(
     let mut labels = Labels::within([ax.left, ax.top, ax.right(), ax.bottom()]);
     if label {
         for piece in &f.pieces {
-            for (x0, x1, _) in windows(piece.from, piece.to, period) {
-                let (y0, y1) = match piece.kind {
-                    PieceKind::Step { to } => (snap(to, period), snap(to, period)),
-                    PieceKind::Ramp => (x0, x1),
-                };
-                let (p0, p1) = (ax.p(deg(x0), deg(y0)), ax.p(deg(x1), deg(y1)));
+            for (_, p0, p1) in segments(piece, period, &ax) {
                 labels.block_line(&[p0, p1], false);
                 labels.block([p0.0 - 4.0, p0.1 - 4.0, p0.0 + 4.0, p0.1 + 4.0]);
                 labels.block([p1.0 - 4.0, p1.1 - 4.0, p1.0 + 4.0, p1.1 + 4.0]);
@@ -301,19 +300,10 @@ pub fn transfer_svg(
                 full(piece.from),
                 full(piece.to)
             ));
-            let wins = windows(piece.from, piece.to, period);
+            let segs = segments(piece, period, &ax);
             let mut d = String::new();
             let mut ends = Vec::new();
-            for &(x0, x1, s) in &wins {
-                let (y0, y1) = match piece.kind {
-                    PieceKind::Step { to } => {
-                        let y = snap(to, period);
-                        (y, y)
-                    }
-                    PieceKind::Ramp => (x0, x1),
-                };
-                let p0 = ax.p(deg(x0), deg(y0));
-                let p1 = ax.p(deg(x1), deg(y1));
+            for &((x0, x1, s), p0, p1) in &segs {
                 let _ = write!(d, "M{} {}L{} {}", n1(p0.0), n1(p0.1), n1(p1.0), n1(p1.1));
                 // End dots only at the piece's real ends, not where it wraps.
                 if (x0 + s - piece.from).abs() < 1e-12 && jumps[i] {
@@ -347,9 +337,9 @@ pub fn transfer_svg(
                 }
             }
             if label {
-                if let Some(&(x0, x1, _)) = wins
+                if let Some(&((x0, x1, _), _, _)) = segs
                     .iter()
-                    .max_by(|p, q| (p.1 - p.0).total_cmp(&(q.1 - q.0)))
+                    .max_by(|p, q| (p.0 .1 - p.0 .0).total_cmp(&(q.0 .1 - q.0 .0)))
                 {
                     let (text, y) = match piece.kind {
                         PieceKind::Step { to } => {
