@@ -13,6 +13,9 @@
 //! | `point` | the rounding of a point or a support value: a length above it is certainly positive | `256 ε · size` |
 //! | `sliver` | sign runs narrower than this are rounding noise and are dropped | `1e-9` rad |
 //!
+//! One more is an angle, not a field: [`SYMMETRY`], within which angles repeat for a
+//! symmetry period to be judged (`1e-8` rad).
+//!
 //! `size` is the diagonal of the part's bounding box, so that scaling a part scales every
 //! length tolerance with it and leaves every angle unchanged.
 

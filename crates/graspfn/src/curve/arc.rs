@@ -12,7 +12,7 @@
 //!   ramps (constant diameter or radius) are recognised exactly; it converts to rational
 //!   quadratic Bézier pieces where a Bézier form is needed.
 
-use crate::geom::{dir, Point, Vec2};
+use crate::geom::{dir, Point};
 
 /// The largest degree of a Bézier or polynomial arc that graspfn accepts.
 pub const MAX_DEGREE: usize = 10;
@@ -310,11 +310,6 @@ impl CircularArc {
             })
             .collect()
     }
-}
-
-/// A direction vector rotated a quarter turn counterclockwise.
-pub fn perp(v: Vec2) -> Vec2 {
-    Vec2::new(-v.y, v.x)
 }
 
 #[cfg(test)]

@@ -22,9 +22,10 @@ use crate::curve::piece::{Circle, ParamMap, Source};
 use crate::curve::rect::Rect;
 use crate::curve::RationalBezier;
 use crate::geom::{Point, Vec2};
+use crate::tolerance::POINT_REL;
 
 /// The polynomials of the radius of curvature `ρ = |N|³ / (W³ · det(H, H', H''))`.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 struct Curvature {
     /// `det(H, H', H'')`, positive inside the arc (strictly convex).
     curv: Bernstein,
@@ -48,7 +49,9 @@ impl Curvature {
 }
 
 /// A convex curved edge of the hull, with the polynomials its certified queries use.
-#[derive(Clone, Debug, PartialEq)]
+/// Two are equal when their curves, circles and sources are: the rest follows from the
+/// curve (and the curvature cache is made on demand).
+#[derive(Clone, Debug)]
 pub struct ConvexArc {
     /// The curve.
     pub bez: RationalBezier,
@@ -61,14 +64,20 @@ pub struct ConvexArc {
     /// A box that holds the arc (its control points').
     pub bbox: Rect,
     /// `N'`, for Newton's method on the tangent's direction.
-    pub dhodo: [Bernstein; 2],
+    dhodo: [Bernstein; 2],
     /// The polynomials of the radius of curvature, made when first asked for (most arcs
     /// of a long boundary never are).
     curvature: std::sync::OnceLock<Curvature>,
     /// A bound on the absolute error of `N(t)` evaluated from [`ConvexArc::hodo`].
-    pub hodo_err: f64,
+    hodo_err: f64,
     /// A bound on the rounding of the curve's points and sub-curves.
-    pub point_err: f64,
+    point_err: f64,
+}
+
+impl PartialEq for ConvexArc {
+    fn eq(&self, other: &ConvexArc) -> bool {
+        self.bez == other.bez && self.circle == other.circle && self.source == other.source
+    }
 }
 
 impl ConvexArc {
@@ -76,7 +85,7 @@ impl ConvexArc {
     pub fn new(bez: RationalBezier, circle: Option<Circle>, source: Source) -> Self {
         let hodo = bez.hodograph();
         let scale = bez.scale();
-        let bbox = bez.control_box().inflate(256.0 * f64::EPSILON * scale);
+        let bbox = bez.control_box().inflate(POINT_REL * scale);
         let dhodo = [hodo[0].derivative(), hodo[1].derivative()];
         let hmax = hodo[0].max_abs().max(hodo[1].max_abs());
         let n = bez.degree();
@@ -220,9 +229,6 @@ impl ConvexArc {
                 if sa == -1 && sb == 1 {
                     return (a, b);
                 }
-                if (a == lo || sa == -1) && (b == hi || sb == 1) && sa != 0 && sb != 0 {
-                    break;
-                }
                 if sa == 1 || sb == -1 {
                     break;
                 }
@@ -332,7 +338,7 @@ impl ConvexArc {
             let (h, _) = homogeneous_dd(&self.bez, Dd::from(bracket.0));
             return ([h[0].quotient(h[2]), h[1].quotient(h[2])], rounding);
         }
-        let dn = [self.hodo[0].derivative(), self.hodo[1].derivative()];
+        let dn = &self.dhodo;
         let mut t = Dd::from(0.5 * (bracket.0 + bracket.1));
         let mut step = 0.0f64;
         for _ in 0..4 {

@@ -8,7 +8,7 @@ use crate::curve::arc::RationalBezier;
 /// The length of a Bézier arc, `∫|P'(t)| dt`, adaptively (see the module notes).
 pub fn arc_length(b: &RationalBezier) -> f64 {
     let g = |t: f64| [b.deriv(t).hypot()];
-    adaptive(&g, 0.0, 1.0, NOISE * b.scale(), 0)[0]
+    adaptive(&g, NOISE * b.scale())[0]
 }
 
 /// The rounding noise of an integrand computed from coordinates of size 1: its
@@ -48,6 +48,7 @@ fn gl16() -> &'static [(f64, f64); 16] {
     })
 }
 
+/// 16-point Gauss–Legendre of `f` over `[a, b]`, exact for polynomials of degree up to 31.
 pub fn gauss_legendre<const K: usize>(f: &dyn Fn(f64) -> [f64; K], a: f64, b: f64) -> [f64; K] {
     let mut s = [0.0; K];
     let h = b - a;
@@ -60,17 +61,11 @@ pub fn gauss_legendre<const K: usize>(f: &dyn Fn(f64) -> [f64; K], a: f64, b: f6
     s
 }
 
-/// Adaptive Gauss–Legendre: halves until two levels agree to `rel` of the integral's
-/// size (or to `abs`), at most [`MAX_DEPTH`] times.
-pub fn adaptive<const K: usize>(
-    f: &dyn Fn(f64) -> [f64; K],
-    a: f64,
-    b: f64,
-    abs: f64,
-    depth: u32,
-) -> [f64; K] {
-    let whole = gauss_legendre(f, a, b);
-    adaptive_from(f, a, b, whole, abs, depth)
+/// Adaptive Gauss–Legendre over `[0, 1]`: halves until two levels agree to
+/// [`REL_ACCURACY`] of the integral's size (or to `abs`), at most [`MAX_DEPTH`] times.
+pub fn adaptive<const K: usize>(f: &dyn Fn(f64) -> [f64; K], abs: f64) -> [f64; K] {
+    let whole = gauss_legendre(f, 0.0, 1.0);
+    adaptive_from(f, 0.0, 1.0, whole, abs, 0)
 }
 
 /// The most halvings of one integral (so at most `2^MAX_DEPTH` panels).

@@ -2,7 +2,6 @@
 //! intervals, and the interval products of their coordinates, each widened by a bound on
 //! its rounding, so that a sign they show is certain.
 
-use crate::curve::bernstein::Bernstein;
 use crate::geom::Point;
 
 /// An axis-aligned box.
@@ -53,31 +52,28 @@ impl Rect {
         let e = 8.0 * f64::EPSILON * (lo.abs().max(hi.abs()));
         (lo - e, hi + e)
     }
-
-    /// The range of `v × w` (`v.x w.y − v.y w.x`).
-    pub fn cross(self, other: Rect) -> (f64, f64) {
-        let (a0, a1) = mul_range(self.lo.x, self.hi.x, other.lo.y, other.hi.y);
-        let (b0, b1) = mul_range(self.lo.y, self.hi.y, other.lo.x, other.hi.x);
-        let (lo, hi) = (a0 - b1, a1 - b0);
-        let e = 8.0 * f64::EPSILON * (lo.abs().max(hi.abs()));
-        (lo - e, hi + e)
-    }
 }
 
-fn mul_range(a0: f64, a1: f64, b0: f64, b1: f64) -> (f64, f64) {
+/// The range of `a·b` over `a ∈ [a0, a1]`, `b ∈ [b0, b1]` (not widened for rounding);
+/// the whole line where a product is `0 · ∞`, which bounds nothing.
+pub fn mul_range(a0: f64, a1: f64, b0: f64, b1: f64) -> (f64, f64) {
     let p = [a0 * b0, a0 * b1, a1 * b0, a1 * b1];
+    if p.iter().any(|x| x.is_nan()) {
+        return (f64::NEG_INFINITY, f64::INFINITY);
+    }
     (
         p.iter().copied().fold(f64::INFINITY, f64::min),
         p.iter().copied().fold(f64::NEG_INFINITY, f64::max),
     )
 }
 
-/// The range of a pair of Bernstein polynomials on `[0, 1]`, as a box.
-pub fn bernstein_box(x: &Bernstein, y: &Bernstein) -> Rect {
-    let (x0, x1) = x.range();
-    let (y0, y1) = y.range();
-    Rect {
-        lo: Point::new(x0, y0),
-        hi: Point::new(x1, y1),
+/// The sign that every number of a range `[lo, hi]` has, if they all have one.
+pub fn sign_of((lo, hi): (f64, f64)) -> Option<i8> {
+    if lo > 0.0 {
+        Some(1)
+    } else if hi < 0.0 {
+        Some(-1)
+    } else {
+        None
     }
 }

@@ -32,8 +32,8 @@
 
 use crate::curve::convex::ConvexArc;
 use crate::curve::dd::DD_EPSILON;
-use crate::curve::rect::Rect;
-use crate::geom::{angle_of, lift_into, Point, Vec2, TURN};
+use crate::curve::rect::{mul_range, sign_of, Rect};
+use crate::geom::{angle_of, dir, Vec2};
 use crate::pair::run::{push_run, Run};
 use crate::pair::span::{Relation, Span};
 use crate::tolerance::Tolerance;
@@ -83,13 +83,7 @@ struct Node {
 
 impl Node {
     fn sign(&self) -> i8 {
-        if self.f.0 > 0.0 {
-            1
-        } else if self.f.1 < 0.0 {
-            -1
-        } else {
-            0
-        }
+        sign_of(self.f).unwrap_or(0)
     }
 }
 
@@ -100,26 +94,15 @@ struct Pair<'a> {
     rel: Relation,
 }
 
-/// The counterclockwise tangent of a boundary whose outward normal is `n`.
-fn tangent_of(n: Vec2) -> Vec2 {
-    Vec2::new(-n.y, n.x)
-}
-
 /// The angle from `a` to `b` (both unit), counterclockwise, in `[0, π)`; slightly
 /// widened for its rounding.
 fn angle_between(a: Vec2, b: Vec2) -> f64 {
     a.cross(b).atan2(a.dot(b)).max(0.0) * (1.0 + 1e-12) + 1e-300
 }
 
-/// `[a.0, a.1] · [b.0, b.1]`.
+/// `[a.0, a.1] · [b.0, b.1]`, widened for its rounding.
 fn times(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
-    let p = [a.0 * b.0, a.0 * b.1, a.1 * b.0, a.1 * b.1];
-    let lo = p.iter().copied().fold(f64::INFINITY, f64::min);
-    let hi = p.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    // 0 · ∞ is no bound at all.
-    if lo.is_nan() || hi.is_nan() {
-        return (f64::NEG_INFINITY, f64::INFINITY);
-    }
+    let (lo, hi) = mul_range(a.0, a.1, b.0, b.1);
     let e = 2.0 * f64::EPSILON * lo.abs().max(hi.abs());
     (lo - e, hi + e)
 }
@@ -130,21 +113,11 @@ fn plus(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
     (lo - e, hi + e)
 }
 
-fn excludes_zero(r: (f64, f64)) -> Option<i8> {
-    if r.0 > 0.0 {
-        Some(1)
-    } else if r.1 < 0.0 {
-        Some(-1)
-    } else {
-        None
-    }
-}
-
 impl Pair<'_> {
     /// The direction `e` the function projects on, at normal `n`: `u'` or `u`.
     fn projection(&self, n: Vec2) -> Vec2 {
         match self.rel {
-            Relation::Slope => tangent_of(n),
+            Relation::Slope => n.turn_90(),
             Relation::Value => n,
         }
     }
@@ -152,8 +125,8 @@ impl Pair<'_> {
     /// The second arc's tangent at the normal `n` of the first.
     fn far_tangent(&self, n: Vec2) -> Vec2 {
         match self.rel {
-            Relation::Slope => -tangent_of(n),
-            Relation::Value => tangent_of(n),
+            Relation::Slope => -n.turn_90(),
+            Relation::Value => n.turn_90(),
         }
     }
 
@@ -169,7 +142,7 @@ impl Pair<'_> {
         if node.sign() == 0 {
             // Doubles cannot tell the sign here: the support points in double-double.
             let e = self.projection(n);
-            let (pa, ea) = self.a.precise_support(tangent_of(n), node.ta);
+            let (pa, ea) = self.a.precise_support(n.turn_90(), node.ta);
             let (pb, eb) = self.b.precise_support(self.far_tangent(n), node.tb);
             // e is a double vector, so the projection is exact up to the arithmetic's
             // rounding; `n` and `e` are unit to a few ulps, which scales `f` by as little.
@@ -190,7 +163,7 @@ impl Pair<'_> {
         let ta = if ha.0 == ha.1 {
             ha
         } else {
-            self.a.tangent_bracket_to(tangent_of(n), ha.0, ha.1, width)
+            self.a.tangent_bracket_to(n.turn_90(), ha.0, ha.1, width)
         };
         let tb = if hb.0 == hb.1 {
             hb
@@ -199,16 +172,14 @@ impl Pair<'_> {
                 .tangent_bracket_to(self.far_tangent(n), hb.0, hb.1, width)
         };
         let e = self.projection(n);
-        let eb = Rect::point(Point::new(0.0, 0.0) + e).inflate(4.0 * f64::EPSILON);
+        let eb = Rect::point(e.to_point()).inflate(4.0 * f64::EPSILON);
         let chord = self
             .a
             .box_over(ta.0, ta.1)
             .minus(self.b.box_over(tb.0, tb.1));
         let f = chord.dot(eb);
         let d = match self.rel {
-            Relation::Slope => {
-                chord.dot(Rect::point(Point::new(n.x, n.y)).inflate(4.0 * f64::EPSILON))
-            }
+            Relation::Slope => chord.dot(Rect::point(n.to_point()).inflate(4.0 * f64::EPSILON)),
             Relation::Value => (0.0, 0.0),
         };
         Node {
@@ -224,8 +195,12 @@ impl Pair<'_> {
     /// The node halfway (in direction) between `l` and `r`.
     fn middle(&self, l: &Node, r: &Node, span: &Span) -> Node {
         let m = l.n + r.n;
-        let n = m / m.hypot();
-        let phi = lift_into(angle_of(n), span.lo - 1e-9, TURN).clamp(l.phi, r.phi);
+        self.node_between(m / m.hypot(), l, r, span)
+    }
+
+    /// The node at normal `n`, which lies between `l` and `r`.
+    fn node_between(&self, n: Vec2, l: &Node, r: &Node, span: &Span) -> Node {
+        let phi = span.lift(angle_of(n)).clamp(l.phi, r.phi);
         self.node(n, phi, (l.ta.0, r.ta.1), (l.tb.0, r.tb.1))
     }
 
@@ -237,21 +212,28 @@ impl Pair<'_> {
         )
     }
 
-    /// Direct bounds of `f` between `l` and `r`.
-    fn direct(&self, l: &Node, r: &Node, span_of: &Span) -> (f64, f64) {
-        let (ab, bb) = self.boxes(l, r);
-        let e = match self.rel {
-            Relation::Slope => span_of.direction_box(Relation::Slope),
-            Relation::Value => span_of.direction_box(Relation::Value),
-        };
-        ab.minus(bb).dot(e)
+    /// Direct bounds of `f` over the sub-span between two nodes, given the boxes of the
+    /// two sub-arcs there.
+    fn direct(&self, (ab, bb): (Rect, Rect), sub: &Span) -> (f64, f64) {
+        ab.minus(bb).dot(sub.direction_box(self.rel))
     }
 
-    /// Bounds of `f'` between `l` and `r`, given the direct bounds `f` of `f` there and
-    /// the middle node `m`. For the slope `f' = ρ_A + ρ_B − d` with `d' = f`, so `d` is
-    /// bounded by its own mean-value form `d(m) + f·(Φ − m)`: the cancellation of
-    /// `ρ_A + ρ_B` against `d` (a near-circle) is then kept to second order.
-    fn derivative(&self, l: &Node, r: &Node, m: &Node, f: (f64, f64), w: (f64, f64)) -> (f64, f64) {
+    /// Bounds of `f'` between `l` and `r`, given the boxes of the sub-arcs and the direct
+    /// bounds `f` of `f` there, and the middle node `m`. For the slope
+    /// `f' = ρ_A + ρ_B − d` with `d' = f`, so `d` is bounded by its own mean-value form
+    /// `d(m) + f·(Φ − m)`: the cancellation of `ρ_A + ρ_B` against `d` (a near-circle) is
+    /// then kept to second order.
+    #[allow(clippy::too_many_arguments)]
+    fn derivative(
+        &self,
+        l: &Node,
+        r: &Node,
+        m: &Node,
+        (ab, bb): (Rect, Rect),
+        sub: &Span,
+        f: (f64, f64),
+        w: (f64, f64),
+    ) -> (f64, f64) {
         match self.rel {
             Relation::Slope => {
                 let (ra0, ra1) = self.a.radius_range(l.ta.0, r.ta.1);
@@ -259,11 +241,7 @@ impl Pair<'_> {
                 let d = plus(m.d, times(f, (-w.0, w.1)));
                 plus((ra0 + rb0, ra1 + rb1), (-d.1, -d.0))
             }
-            Relation::Value => {
-                let (ab, bb) = self.boxes(l, r);
-                ab.minus(bb)
-                    .dot(sub_span(l, r).direction_box(Relation::Slope))
-            }
+            Relation::Value => ab.minus(bb).dot(sub.direction_box(Relation::Slope)),
         }
     }
 }
@@ -273,8 +251,8 @@ fn sub_span(l: &Node, r: &Node) -> Span {
     Span {
         lo: l.phi,
         hi: r.phi,
-        lo_t: tangent_of(l.n),
-        hi_t: tangent_of(r.n),
+        lo_t: l.n.turn_90(),
+        hi_t: r.n.turn_90(),
     }
 }
 
@@ -308,7 +286,7 @@ pub fn arc_arc(
             (lo, hi)
         }
     };
-    let normal = |t: Vec2| Vec2::new(t.y, -t.x) / t.hypot();
+    let normal = |t: Vec2| -t.turn_90() / t.hypot();
     let n0 = normal(span.lo_t);
     let n1 = normal(span.hi_t);
     let l0 = pair.node(n0, span.lo, hint(u0, 0.0, 1.0), hint(v0, 0.0, 1.0));
@@ -325,8 +303,9 @@ pub fn arc_arc(
         }
         budget -= 1;
         let sub = sub_span(&l, &r);
-        let direct = pair.direct(&l, &r, &sub);
-        if let Some(s) = excludes_zero(direct) {
+        let boxes = pair.boxes(&l, &r);
+        let direct = pair.direct(boxes, &sub);
+        if let Some(s) = sign_of(direct) {
             runs.emit(l.phi, s)?;
             continue;
         }
@@ -337,13 +316,13 @@ pub fn arc_arc(
         }
         let m = pair.middle(&l, &r, span);
         let (wl, wr) = (angle_between(l.n, m.n), angle_between(m.n, r.n));
-        let df = pair.derivative(&l, &r, &m, direct, (wl, wr));
+        let df = pair.derivative(&l, &r, &m, boxes, &sub, direct, (wl, wr));
         let mean = plus(m.f, times(df, (-wl, wr)));
-        if let Some(s) = excludes_zero(mean) {
+        if let Some(s) = sign_of(mean) {
             runs.emit(l.phi, s)?;
             continue;
         }
-        if excludes_zero(df).is_some() {
+        if sign_of(df).is_some() {
             // Monotone: the certain signs at the ends decide.
             match (l.sign(), r.sign()) {
                 (sl, sr) if sl != 0 && sl == sr => {
@@ -435,11 +414,7 @@ impl Emitter<'_> {
 fn refine(pair: &Pair, mut l: Node, mut r: Node, span: &Span) -> (f64, f64) {
     let sl = l.sign();
     let value = |n: &Node| 0.5 * (n.f.0 + n.f.1);
-    let at = |phi: f64, l: &Node, r: &Node| {
-        let n = Vec2::new(phi.cos(), phi.sin());
-        let phi = lift_into(angle_of(n), span.lo - 1e-9, TURN).clamp(l.phi, r.phi);
-        pair.node(n, phi, (l.ta.0, r.ta.1), (l.tb.0, r.tb.1))
-    };
+    let at = |phi: f64, l: &Node, r: &Node| pair.node_between(dir(phi), l, r, span);
     let (mut fl, mut fr) = (value(&l), value(&r));
     let mut side = 0i8;
     let mut estimate = 0.5 * (l.phi + r.phi);

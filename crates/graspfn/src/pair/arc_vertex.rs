@@ -3,8 +3,8 @@
 
 use crate::curve::bernstein::{error_bound, Roots};
 use crate::curve::convex::ConvexArc;
-use crate::geom::{angle_of, lift_into, Point, HALF_TURN, TURN};
-use crate::pair::run::{emit, push_run, Run};
+use crate::geom::{angle_of, Point, HALF_TURN};
+use crate::pair::run::{push_run, Run};
 use crate::pair::span::{Relation, Span};
 use crate::tolerance::Tolerance;
 use std::f64::consts::FRAC_PI_2;
@@ -56,7 +56,7 @@ pub fn arc_point(
     let phi_of = |t: f64| -> f64 {
         let (_, n) = arc.point_tangent(t);
         let a = angle_of(n) - FRAC_PI_2 - if far { HALF_TURN } else { 0.0 };
-        lift_into(a, span.lo - 1e-9, TURN)
+        span.lift(a)
     };
     let sign_at = |t: f64| -> i8 {
         let v = g.eval(t);
@@ -83,4 +83,38 @@ pub fn arc_point(
         tol.angle,
         out,
     );
+}
+
+/// Runs from roots in a parameter: boundaries at the roots' angles, signs at the
+/// parameter midpoints between them. Roots whose angles are within `tol` of each other
+/// or of the span's ends are merged away.
+#[allow(clippy::too_many_arguments)]
+fn emit(
+    roots: Vec<f64>,
+    t0: f64,
+    t1: f64,
+    phi_of: &dyn Fn(f64) -> f64,
+    sign_at: &dyn Fn(f64) -> i8,
+    span: &Span,
+    tol: f64,
+    out: &mut Vec<Run>,
+) {
+    let mut cuts: Vec<(f64, f64)> = Vec::with_capacity(roots.len() + 2);
+    cuts.push((t0, span.lo));
+    for r in roots {
+        let phi = phi_of(r).max(span.lo).min(span.hi);
+        let last = cuts[cuts.len() - 1].1;
+        if phi > last + tol && phi < span.hi - tol {
+            cuts.push((r, phi));
+        }
+    }
+    cuts.push((t1, span.hi));
+    for w in cuts.windows(2) {
+        let mut s = sign_at(0.5 * (w[0].0 + w[1].0));
+        if s == 0 {
+            // A root exactly at the midpoint of a run without sign change: look aside.
+            s = sign_at(0.75 * w[0].0 + 0.25 * w[1].0);
+        }
+        push_run(out, w[0].1, if s == 0 { 1 } else { s });
+    }
 }

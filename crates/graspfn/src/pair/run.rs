@@ -1,8 +1,6 @@
 //! Sign runs of a pair function over normal angles: the circular lists that the
 //! extrema and the hull's bitangents are read from.
 
-use crate::pair::span::Span;
-
 /// A run of constant sign of a pair function: from `start` to the next run's start.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Run {
@@ -51,38 +49,4 @@ pub fn drop_slivers(runs: &[Run], period: f64, eps: f64) -> Vec<Run> {
         out.remove(0);
     }
     out
-}
-
-/// Runs from roots in a parameter: boundaries at the roots' angles, signs at the
-/// parameter midpoints between them. Roots whose angles are within `tol` of each other
-/// or of the span's ends are merged away.
-#[allow(clippy::too_many_arguments)]
-pub fn emit(
-    roots: Vec<f64>,
-    t0: f64,
-    t1: f64,
-    phi_of: &dyn Fn(f64) -> f64,
-    sign_at: &dyn Fn(f64) -> i8,
-    span: &Span,
-    tol: f64,
-    out: &mut Vec<Run>,
-) {
-    let mut cuts: Vec<(f64, f64)> = Vec::with_capacity(roots.len() + 2);
-    cuts.push((t0, span.lo));
-    for r in roots {
-        let phi = phi_of(r).max(span.lo).min(span.hi);
-        let last = cuts[cuts.len() - 1].1;
-        if phi > last + tol && phi < span.hi - tol {
-            cuts.push((r, phi));
-        }
-    }
-    cuts.push((t1, span.hi));
-    for w in cuts.windows(2) {
-        let mut s = sign_at(0.5 * (w[0].0 + w[1].0));
-        if s == 0 {
-            // A root exactly at the midpoint of a run without sign change: look aside.
-            s = sign_at(0.75 * w[0].0 + 0.25 * w[1].0);
-        }
-        push_run(out, w[0].1, if s == 0 { 1 } else { s });
-    }
 }

@@ -2,8 +2,8 @@
 //! interval of normal angles, with the box test that settles most pairs at once.
 
 use crate::curve::convex::ConvexArc;
-use crate::curve::rect::Rect;
-use crate::geom::{dir, Point, Vec2, TURN};
+use crate::curve::rect::{sign_of, Rect};
+use crate::geom::{dir, lift_into, Point, Vec2, TURN};
 use std::f64::consts::FRAC_PI_2;
 
 /// A supporting feature over an interval: a point, or an arc over a parameter range.
@@ -45,13 +45,18 @@ pub struct Span {
 }
 
 impl Span {
+    /// An angle lifted by whole turns into the span (from just below its start).
+    pub fn lift(&self, angle: f64) -> f64 {
+        lift_into(angle, self.lo - 1e-9, TURN)
+    }
+
     /// A box holding `u(φ)` (for the value) or `u'(φ)` (for the slope) over the span:
     /// the ends' directions and every axis direction crossed between them.
     pub fn direction_box(&self, rel: Relation) -> Rect {
         let quarter = FRAC_PI_2;
         let v = |t: Vec2| match rel {
             Relation::Slope => t,
-            Relation::Value => Vec2::new(t.y, -t.x),
+            Relation::Value => -t.turn_90(),
         };
         let (a, b) = (v(self.lo_t), v(self.hi_t));
         let mut r = Rect {
@@ -82,12 +87,5 @@ impl Span {
 /// box. Most pairs far from an extremum or a bitangent are settled so, without any
 /// parameter inversion.
 pub fn quick_sign(a: Rect, b: Rect, span: &Span, rel: Relation) -> Option<i8> {
-    let (lo, hi) = a.minus(b).dot(span.direction_box(rel));
-    if lo > 0.0 {
-        Some(1)
-    } else if hi < 0.0 {
-        Some(-1)
-    } else {
-        None
-    }
+    sign_of(a.minus(b).dot(span.direction_box(rel)))
 }

@@ -80,7 +80,7 @@ pub fn arc_moments(a: &Arc, o: Point) -> (f64, Vec2) {
                         .iter()
                         .map(|c| (Point::new(c[0] / c[2], c[1] / c[2]) - o).hypot())
                         .fold(0.0, f64::max);
-                    let r = adaptive(&|t| g(&piece, t), 0.0, 1.0, NOISE * s.powi(3), 0);
+                    let r = adaptive(&|t| g(&piece, t), NOISE * s.powi(3));
                     for k in 0..3 {
                         total[k] += r[k];
                     }
@@ -96,7 +96,7 @@ pub fn arc_moments(a: &Arc, o: Point) -> (f64, Vec2) {
                 f(p, d)
             };
             let scale = (c.center - o).hypot() + c.radius;
-            adaptive(&g, 0.0, 1.0, NOISE * scale.powi(3), 0)
+            adaptive(&g, NOISE * scale.powi(3))
         }
     };
     (r[0], Vec2::new(r[1], r[2]))
