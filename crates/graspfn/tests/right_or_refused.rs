@@ -696,6 +696,40 @@ fn the_independent_check_refuses_a_wrong_extremum_and_a_wrong_plan() {
     assert!(plan.actions.len() > 1);
     plan.actions[1] += 30.0 * DEG;
     assert!(graspfn::verify::check_plan(&a, &plan).is_err());
+    // A symmetry the part does not have: the plan would pass a simulation that reads the
+    // final orientations modulo it. Refused by the check of the rest maps' symmetry, not
+    // by the simulation.
+    for kind in [PlanKind::Squeeze, PlanKind::PushGrasp] {
+        let mut plan = checked.plan(kind).unwrap();
+        for t in [
+            plan.symmetry / 2.0,
+            plan.symmetry / 3.0,
+            0.7 * plan.symmetry,
+        ] {
+            plan.symmetry = t;
+            let e = graspfn::verify::check_plan(&a, &plan).unwrap_err();
+            assert!(e.to_string().contains("plan claims"), "{e}");
+        }
+    }
+    // The heptagon's real symmetry passes, and a seventh of it does not.
+    let hept: Vec<Point> = (0..7)
+        .map(|i| {
+            let t = TAU * i as f64 / 7.0;
+            Point::new(3.0 + t.cos(), -2.0 + t.sin())
+        })
+        .collect();
+    let part = polygon(&hept).unwrap();
+    let a = analyze(&part).unwrap();
+    let checked = graspfn::verify::check(&part, &a).unwrap();
+    let mut plan = checked.plan(PlanKind::PushGrasp).unwrap();
+    assert!(
+        (plan.symmetry - TAU / 7.0).abs() < 1e-9,
+        "{}",
+        plan.symmetry
+    );
+    graspfn::verify::check_plan(&a, &plan).unwrap();
+    plan.symmetry /= 7.0;
+    assert!(graspfn::verify::check_plan(&a, &plan).is_err());
 }
 
 proptest! {

@@ -14,11 +14,13 @@
 //! |---|---|
 //! | [`support`] | the support function from the arcs, and certified slopes |
 //! | [`extrema`] | the reported extrema checked against the part |
+//! | [`symmetry`] | the symmetry a plan claims, checked on the part's extrema |
 //! | [`simulate`] | plans simulated on the part |
 
 pub mod extrema;
 pub mod simulate;
 pub mod support;
+pub mod symmetry;
 
 use crate::analysis::Analysis;
 use crate::error::NoPlan;
@@ -26,6 +28,7 @@ use crate::extrema::{Extrema, Which};
 use crate::part::boundary::Part;
 use crate::part::frame::Frame;
 use crate::plan::{Plan, PlanKind};
+use std::f64::consts::{PI, TAU};
 use support::Oracle;
 
 pub use crate::error::Disagreement;
@@ -134,13 +137,33 @@ pub fn check_analysis(part: &Part, a: &Analysis) -> Result<Certificate, Disagree
 }
 
 /// Simulates the plan on the part, with the rest angles of the analysis's extrema
-/// (which [`check_analysis`] checks). Returns how many runs were made.
+/// (which [`check_analysis`] checks), after checking on those extrema the symmetry up to
+/// which the plan claims to orient the part ([`symmetry`]). Returns how many runs were
+/// made.
 pub fn check_plan(a: &Analysis, plan: &Plan) -> Result<usize, Disagreement> {
     let squeeze = simulate::Rest::new(&a.diameter);
     let push = simulate::Rest::new(&a.radius);
-    let (first, error) = match plan.kind {
-        PlanKind::Squeeze => (&a.diameter, a.squeeze.symmetry_error),
-        PlanKind::PushGrasp => (&a.radius, a.push_grasp.symmetry_error),
+    let t = plan.symmetry;
+    let (first, turn) = match plan.kind {
+        PlanKind::Squeeze => (&a.diameter, PI),
+        PlanKind::PushGrasp => (&a.radius, TAU),
     };
+    let m = turn / t;
+    if !(t > 0.0 && m.is_finite() && (m - m.round()).abs() <= 1e-9 * m) {
+        return Err(Disagreement(format!(
+            "the {} plan claims a symmetry of {:.6}°, which is not a whole fraction of {}°",
+            plan.kind.name(),
+            t.to_degrees(),
+            turn.to_degrees()
+        )));
+    }
+    let act = |theta: f64| simulate::act(plan.kind, &squeeze, &push, theta);
+    let error = symmetry::equivariance_error(act, first, t, turn).map_err(|why| {
+        Disagreement(format!(
+            "the {} plan claims to orient the part up to a turn of {:.6}°, but {why}",
+            plan.kind.name(),
+            t.to_degrees()
+        ))
+    })?;
     simulate::check_plan(plan, &squeeze, &push, first, error)
 }

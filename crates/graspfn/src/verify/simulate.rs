@@ -58,8 +58,19 @@ impl Rest {
     }
 }
 
+/// One action's rest from jaw direction `theta` (lifted): a squeeze descends `d`; a
+/// push-grasp descends `r`, then `d` (Fact 3).
+pub fn act(kind: PlanKind, squeeze: &Rest, push: &Rest, theta: f64) -> f64 {
+    match kind {
+        PlanKind::Squeeze => squeeze.rest(theta),
+        PlanKind::PushGrasp => squeeze.rest(push.rest(theta)),
+    }
+}
+
 /// Runs the plan from every start and error pattern; the final jaw directions must agree
-/// with the plan's final angle modulo its symmetry. Returns how many runs were made.
+/// with the plan's final angle modulo its symmetry, within [`AGREE`] and twice the
+/// `symmetry_error` that [`crate::verify::symmetry`] measured. Returns how many runs were
+/// made.
 pub fn check_plan(
     plan: &Plan,
     squeeze: &Rest,
@@ -67,10 +78,7 @@ pub fn check_plan(
     first: &Extrema,
     symmetry_error: f64,
 ) -> Result<usize, Disagreement> {
-    let action = |theta: f64| match plan.kind {
-        PlanKind::Squeeze => squeeze.rest(theta),
-        PlanKind::PushGrasp => squeeze.rest(push.rest(theta)),
-    };
+    let action = |theta: f64| act(plan.kind, squeeze, push, theta);
     let a0 = plan.actions[0];
     let mut starts: Vec<f64> = (0..STARTS)
         .map(|i| TAU * i as f64 / STARTS as f64)
