@@ -543,19 +543,7 @@ fn check_mirror(tp: &TPart, a: &Analysis) {
 
 /// The area centroid by the shoelace formula over a dense polyline of the boundary.
 fn dense_centroid(tp: &TPart) -> Point {
-    let pts = tp.polyline(4000);
-    let n = pts.len();
-    let o = pts[0];
-    let (mut a, mut cx, mut cy) = (0.0, 0.0, 0.0);
-    for i in 0..n {
-        let p: Vec2 = pts[i] - o;
-        let q: Vec2 = pts[(i + 1) % n] - o;
-        let c = p.x * q.y - q.x * p.y;
-        a += c;
-        cx += (p.x + q.x) * c;
-        cy += (p.y + q.y) * c;
-    }
-    Point::new(o.x + cx / (3.0 * a), o.y + cy / (3.0 * a))
+    common::curves::polyline_centroid(&tp.polyline(4000))
 }
 
 proptest! {

@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::curves::{BruteCurves, TCurve};
+use common::curves::{polyline_centroid, BruteCurves, TCurve, TPart};
 use common::exact::{Exact, XExt};
 use common::{angle_dist, simulate, spread, ORuns, Rng};
 use graspfn::curve::Arc;
@@ -26,6 +26,34 @@ fn data(name: &str) -> String {
 }
 
 /// The tests' own curves of a part's outline (evaluated by the tests' de Casteljau).
+/// graspfn's center of mass, after checking it against the shoelace centroid of a dense
+/// polyline of the boundary (4000 points per arc: off by about 1e-8 of the size), so that
+/// the brute-force radius function is about a center found independently.
+fn checked_center(part: &Part, a: &Analysis, what: &str) -> Point {
+    assert!(
+        part.holes.is_empty() && part.center_of_mass.is_none(),
+        "{what}"
+    );
+    let pts = TPart {
+        curves: curves_of(part),
+    }
+    .polyline(4000);
+    let c = polyline_centroid(&pts);
+    let (lo, hi) = pts.iter().fold((pts[0], pts[0]), |(lo, hi), p| {
+        (
+            Point::new(lo.x.min(p.x), lo.y.min(p.y)),
+            Point::new(hi.x.max(p.x), hi.y.max(p.y)),
+        )
+    });
+    let size = (hi - lo).hypot();
+    assert!(
+        (a.center_of_mass - c).hypot() < 1e-6 * size,
+        "{what}: center of mass {:?}, the dense polyline's {c:?}",
+        a.center_of_mass
+    );
+    a.center_of_mass
+}
+
 fn curves_of(part: &Part) -> Vec<TCurve> {
     part.outline
         .arcs
@@ -172,7 +200,7 @@ fn a_kink_with_doubled_control_points_keeps_the_hull_on_the_part() {
             "hull vertex {v:?} is off the part"
         );
     }
-    let o = BruteCurves::new(curves_of(&part), a.center_of_mass, 400);
+    let o = BruteCurves::new(curves_of(&part), checked_center(&part, &a, "kink"), 400);
     same_extrema(&a.diameter, &o.extrema(false, 20_000), 1e-7, "kink d");
     same_extrema(&a.radius, &o.extrema(true, 40_000), 1e-7, "kink r");
     let max = a
@@ -254,7 +282,7 @@ fn icons_whose_kinks_and_arc_pairs_were_wrong() {
                 e.angle / DEG
             );
         }
-        let o = BruteCurves::new(curves_of(&part), a.center_of_mass, 200);
+        let o = BruteCurves::new(curves_of(&part), checked_center(&part, &a, file), 200);
         same_extrema(&a.diameter, &o.extrema(false, 40_000), 1e-7, file);
         graspfn::verify::check(&part, &a).expect("the independent check agrees");
     }
@@ -390,7 +418,7 @@ fn the_eight_arc_circle_push_grasp_plan_survives_errors_within_its_margin() {
     let checked = graspfn::verify::check(&part, &a).expect("the check agrees");
     let plan = checked.plan(PlanKind::PushGrasp).expect("a plan");
     assert!(plan.verified);
-    let o = BruteCurves::new(curves_of(&part), a.center_of_mass, 400);
+    let o = BruteCurves::new(curves_of(&part), checked_center(&part, &a, "circle"), 400);
     let d = oracle_runs(&o, false, 40_000, 1e-13);
     let r = oracle_runs(&o, true, 80_000, 1e-13);
     for sign in [1.0, -1.0] {
@@ -617,7 +645,7 @@ fn parts_with_ramps_get_their_shortest_plans() {
     for (name, json) in ramp_parts() {
         let part = parse_part(&json).unwrap_or_else(|e| panic!("{name}: {e}"));
         let a = analyze(&part).unwrap_or_else(|e| panic!("{name}: {e}"));
-        let o = BruteCurves::new(curves_of(&part), a.center_of_mass, 400);
+        let o = BruteCurves::new(curves_of(&part), checked_center(&part, &a, name), 400);
         // Slopes on a ramp are rounding, 1e-16 of the size; a wider band would be a false
         // ramp around every simple root.
         let d = oracle_runs(&o, false, 20_000, 1e-13);

@@ -135,6 +135,23 @@ impl TPart {
     }
 }
 
+/// The area centroid of a closed polyline by the shoelace formula (about its first point,
+/// so that offsets do not cost digits).
+pub fn polyline_centroid(pts: &[Point]) -> Point {
+    let n = pts.len();
+    let o = pts[0];
+    let (mut a, mut cx, mut cy) = (0.0, 0.0, 0.0);
+    for i in 0..n {
+        let p: Vec2 = pts[i] - o;
+        let q: Vec2 = pts[(i + 1) % n] - o;
+        let c = p.x * q.y - q.x * p.y;
+        a += c;
+        cx += (p.x + q.x) * c;
+        cy += (p.y + q.y) * c;
+    }
+    Point::new(o.x + cx / (3.0 * a), o.y + cy / (3.0 * a))
+}
+
 /// Outward bulge of an edge `a → b`: the kind and a signed height (positive: out of a
 /// counterclockwise polygon, i.e. to the right of `a → b`).
 fn bulge_edge(a: Point, b: Point, kind: u8, h: f64, w: f64) -> TCurve {
