@@ -9,6 +9,7 @@
 // one pass/fail line.
 import { spawn } from 'node:child_process';
 import { createServer } from 'node:net';
+import { createServer as createHttpServer } from 'node:http';
 import { mkdirSync, existsSync, readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -79,7 +80,9 @@ function startServer(port) {
 const fmt2 = (x) => { const s = Number(x).toFixed(2); return s === '-0.00' ? '0.00' : s; };
 
 async function apiPlan(base, body, pushGrasp) {
-  const r = await fetch(base + '/api/plan' + (pushGrasp ? '?push_grasp=true' : ''), { method: 'POST', body });
+  const r = await fetch(base + '/api/plan' + (pushGrasp ? '?push_grasp=true' : ''), {
+    method: 'POST', body, headers: { 'Content-Type': 'application/octet-stream' },
+  });
   if (r.status !== 200) throw new Error('/api/plan answered ' + r.status + ': ' + await r.text());
   return r.json();
 }
@@ -153,9 +156,15 @@ async function main() {
 
   await page.goto(base + '/', { waitUntil: 'load', timeout: 20_000 });
   check('the page loads with its drawing board', await page.isVisible('#board'));
+  const flint = join(root, 'examples', 'flint.json');
+
+  // 0. It opens with the flint stone already analysed: a newcomer sees pictures at once.
+  await page.waitForSelector('body[data-shown="flint stone"]', { timeout: 30_000 });
+  await page.waitForTimeout(900);
+  await checkShown(page, 'opening example', base, readFileSync(flint));
 
   // 1. The flint stone, uploaded.
-  const flint = join(root, 'examples', 'flint.json');
+  await page.evaluate(() => { delete document.body.dataset.shown; });
   await page.setInputFiles('#file', flint);
   await page.waitForSelector('body[data-shown="flint stone"]', { timeout: 30_000 });
   await page.waitForTimeout(900); // let the animation reach its first turns
@@ -206,6 +215,25 @@ async function main() {
   const scriptErrors = pageErrors.filter((e) => !/status of 400/.test(e));
   check('no script errors on the page after the bad input', scriptErrors.length === 0, scriptErrors.join(' | '));
   check('nothing requested from other hosts', foreign.length === 0, foreign.join(' '));
+
+  // 4. A page on another port posts a part to the API with a text/plain form (no CORS
+  // preflight): refused with 403 before anything is read or computed.
+  const evil = createHttpServer((req, res) => {
+    res.writeHead(200, { 'Content-Type': 'text/html' });
+    res.end(`<!doctype html><form id="f" method="POST" enctype="text/plain" action="${base}/api/report">
+      <input name='{"polygon":[[0,0],[1,0],[0,1]],"units":"<script>document.title=1</script>","x":"' value='"}'></form>
+      <script>document.getElementById('f').submit()</script>`);
+  });
+  await new Promise((r) => evil.listen(0, '127.0.0.1', r));
+  const other = await browser.newContext();
+  const attack = await other.newPage();
+  const answer = attack.waitForResponse((r) => r.url().startsWith(base + '/api/'), { timeout: 20_000 });
+  await attack.goto(`http://127.0.0.1:${evil.address().port}/`);
+  const r = await answer;
+  const text = await r.text();
+  check('a cross-origin form post is refused with 403', r.status() === 403 && /"kind": "forbidden"/.test(text), r.status() + ' ' + text);
+  await other.close();
+  evil.close();
 }
 
 main()

@@ -63,23 +63,32 @@ enum Command {
     },
     /// A local web page (draw or drop a part, see its functions, watch its plans) and a
     /// JSON API (`POST /api/analyze`, `/api/plan`, `/api/report`).
-    Serve {
-        /// The port (0: any free one; the address is printed).
-        #[arg(long, default_value_t = 8080)]
-        port: u16,
-        /// The address to listen on; only this machine by default.
-        #[arg(long, default_value = "127.0.0.1")]
-        host: String,
-        /// The largest part file a request may carry, MiB.
-        #[arg(long, default_value_t = 16.0, value_name = "MIB")]
-        max_body_mib: f64,
-        /// The longest one computation may take, seconds.
-        #[arg(long, default_value_t = 20.0, value_name = "SECONDS")]
-        time_limit: f64,
-        /// How many computations run at once (default: one per core).
-        #[arg(long, value_name = "N")]
-        workers: Option<usize>,
-    },
+    Serve(ServeArgs),
+}
+
+/// `graspfn serve`'s options.
+#[derive(clap::Args)]
+struct ServeArgs {
+    /// The port (0: any free one; the address is printed).
+    #[arg(long, default_value_t = 8080)]
+    port: u16,
+    /// The address to listen on; only this machine by default.
+    #[arg(long, default_value = "127.0.0.1")]
+    host: String,
+    /// The largest part file a request may carry, MiB.
+    #[arg(long, default_value_t = 16.0, value_name = "MIB")]
+    max_body_mib: f64,
+    /// The longest one computation may take, seconds.
+    #[arg(long, default_value_t = 20.0, value_name = "SECONDS")]
+    time_limit: f64,
+    /// How many computations run at once (default: one per core).
+    #[arg(long, value_name = "N")]
+    workers: Option<usize>,
+    /// A host name (or address) the server answers for besides this machine's own
+    /// (`localhost`, `127.0.0.1`, `[::1]` and the --host address); repeat for more, `*` for
+    /// any. Requests for other names are refused, against DNS rebinding.
+    #[arg(long, value_name = "NAME")]
+    allow_host: Vec<String>,
 }
 
 /// How to read a drawing.
@@ -206,7 +215,15 @@ fn report(
 }
 
 /// `graspfn serve`: runs until Ctrl-C; exit 2 when the address cannot be had.
-fn serve(host: &str, port: u16, mib: f64, secs: f64, workers: Option<usize>) -> ExitCode {
+fn serve(args: ServeArgs) -> ExitCode {
+    let ServeArgs {
+        port,
+        host,
+        max_body_mib: mib,
+        time_limit: secs,
+        workers,
+        allow_host,
+    } = args;
     let mut config = graspfn_web::Config::default();
     if !(mib.is_finite() && mib > 0.0 && secs.is_finite() && secs > 0.0 && secs < 1e9) {
         eprintln!("error: --max-body-mib and --time-limit must be positive numbers");
@@ -217,7 +234,8 @@ fn serve(host: &str, port: u16, mib: f64, secs: f64, workers: Option<usize>) -> 
     if let Some(n) = workers.filter(|&n| n > 0) {
         config.workers = n;
     }
-    match graspfn_web::run(host, port, config) {
+    config.allowed_hosts = allow_host;
+    match graspfn_web::run(&host, port, config) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: graspfn serve on {host}:{port}: {e}");
@@ -300,12 +318,6 @@ fn run(cli: Cli) -> ExitCode {
             starts,
             read,
         } => report(&part, &out, starts, &read.options()),
-        Command::Serve {
-            port,
-            host,
-            max_body_mib,
-            time_limit,
-            workers,
-        } => serve(&host, port, max_body_mib, time_limit, workers),
+        Command::Serve(args) => serve(args),
     }
 }

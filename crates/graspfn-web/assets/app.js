@@ -63,7 +63,11 @@
     };
   }
   async function post(route, body, params) {
-    const res = await fetch(route + query(params), { method: 'POST', body });
+    // The server sniffs the format (or takes it from the name): the body goes as bytes,
+    // never as text/plain, which it refuses as a cross-site form's type.
+    const res = await fetch(route + query(params), {
+      method: 'POST', body, headers: { 'Content-Type': 'application/octet-stream' },
+    });
     if (!res.ok) {
       let err;
       try { err = await res.json(); } catch (e) { err = { error: res.status + ' ' + res.statusText }; }
@@ -278,9 +282,17 @@
   window.addEventListener('dragover', (e) => e.preventDefault());
   window.addEventListener('drop', (e) => { e.preventDefault(); if (e.target !== drop && e.dataTransfer.files[0]) loadFile(e.dataTransfer.files[0]); });
 
-  fetch('/examples/').then((r) => r.json()).then((list) => {
+  fetch('/examples/').then((r) => r.json()).then(async (list) => {
     const sel = $('example');
     for (const n of list) { const o = document.createElement('option'); o.value = n; o.textContent = n; sel.appendChild(o); }
+    // A newcomer sees a part at once: the flint stone, analysed, unless they already acted.
+    const first = 'flint.json';
+    if (list.includes(first) && state.seq === 0) {
+      const body = await (await fetch('/examples/' + first)).text();
+      if (state.seq !== 0) return;
+      sel.value = first;
+      analyse(body, first, false);
+    }
   }).catch(() => {});
   $('example').addEventListener('change', async (e) => {
     const n = e.target.value;

@@ -49,8 +49,10 @@ pub fn routes() -> Router<AppState> {
 /// |---|---|---|
 /// | 400 | `bad-input` | the reader's or the part's error (the command line's exit status 2), a bad query parameter, an unreadable body |
 /// | 404 | `not-found` | no such route |
+/// | 403 | `forbidden` | a request from another web page or for another host ([`crate::guard`]) |
 /// | 405 | `method-not-allowed` | e.g. `GET /api/analyze` |
 /// | 413 | `too-large` | the body is larger than the limit |
+/// | 415 | `unsupported-media-type` | a body that is not posted as a part file's type ([`crate::guard`]) |
 /// | 422 | `no-plan` | the part has no plan (exit status 1), with the reason |
 /// | 500 | `disagreement` | the analysis and its independent check disagree (exit status 3) |
 /// | 422 | `analysis-failed` | the computation broke down on this part |
@@ -81,7 +83,7 @@ struct ErrorBody<'a> {
 }
 
 impl ApiError {
-    fn new(status: StatusCode, kind: &'static str, error: impl Into<String>) -> Self {
+    pub(crate) fn new(status: StatusCode, kind: &'static str, error: impl Into<String>) -> Self {
         ApiError {
             status,
             kind,

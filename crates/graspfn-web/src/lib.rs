@@ -19,6 +19,7 @@
 
 pub mod api;
 pub mod assets;
+pub mod guard;
 pub mod view;
 
 use axum::Router;
@@ -36,6 +37,9 @@ pub struct Config {
     pub time_limit: Duration,
     /// How many computations run at once; the others wait.
     pub workers: usize,
+    /// Host names (or addresses) served besides this machine's own ([`guard`]); `*`
+    /// serves any.
+    pub allowed_hosts: Vec<String>,
 }
 
 /// The default body limit: 16 MiB.
@@ -53,6 +57,7 @@ impl Default for Config {
                 .map(|n| n.get())
                 .unwrap_or(2)
                 .max(1),
+            allowed_hosts: Vec::new(),
         }
     }
 }
@@ -87,13 +92,25 @@ pub fn router(config: Config) -> Router {
         .merge(api::routes())
         .fallback(api::not_found)
         .method_not_allowed_fallback(api::method_not_allowed)
+        .layer(axum::middleware::from_fn_with_state(
+            state.clone(),
+            guard::guard,
+        ))
         .with_state(state)
 }
 
 /// Serves on `host:port` until Ctrl-C; prints the address (`port` 0 picks a free one).
-pub async fn serve(host: &str, port: u16, config: Config) -> std::io::Result<()> {
+pub async fn serve(host: &str, port: u16, mut config: Config) -> std::io::Result<()> {
     let listener = tokio::net::TcpListener::bind((host, port)).await?;
     let addr = listener.local_addr()?;
+    // The address it listens on names it too (a LAN address given with --host); the
+    // unspecified address names no host, so serving to others takes --allow-host.
+    if !addr.ip().is_unspecified() {
+        config.allowed_hosts.push(match addr {
+            std::net::SocketAddr::V6(a) => format!("[{}]", a.ip()),
+            std::net::SocketAddr::V4(a) => a.ip().to_string(),
+        });
+    }
     let shown = if addr.is_ipv6() {
         format!("[{}]:{}", addr.ip(), addr.port())
     } else {
