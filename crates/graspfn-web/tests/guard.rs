@@ -43,6 +43,10 @@ async fn call(
     }
 }
 
+async fn post(uri: &str, headers: &[(&str, &str)], body: &str) -> Answer {
+    call(Config::default(), "POST", uri, headers, body).await
+}
+
 fn kind(a: &Answer) -> String {
     let v: Value = serde_json::from_str(&a.body).unwrap_or_else(|e| panic!("{e}: {}", a.body));
     v["kind"].as_str().unwrap_or("").to_string()
@@ -56,14 +60,7 @@ async fn hosts_other_than_this_machine_are_refused() {
         "localhost.evil.example",
         "127.0.0.2:8080",
     ] {
-        let a = call(
-            Config::default(),
-            "POST",
-            "/api/analyze",
-            &[("host", host)],
-            TRIANGLE,
-        )
-        .await;
+        let a = post("/api/analyze", &[("host", host)], TRIANGLE).await;
         assert_eq!(a.status, StatusCode::FORBIDDEN, "{host}: {}", a.body);
         assert_eq!(kind(&a), "forbidden");
         assert!(a.body.contains("--allow-host"), "{}", a.body);
@@ -72,14 +69,7 @@ async fn hosts_other_than_this_machine_are_refused() {
         assert_eq!(a.status, StatusCode::FORBIDDEN, "{host}");
     }
     for host in ["127.0.0.1:8080", "localhost:9", "LOCALHOST", "[::1]:8080"] {
-        let a = call(
-            Config::default(),
-            "POST",
-            "/api/analyze",
-            &[("host", host)],
-            TRIANGLE,
-        )
-        .await;
+        let a = post("/api/analyze", &[("host", host)], TRIANGLE).await;
         assert_eq!(a.status, StatusCode::OK, "{host}: {}", a.body);
     }
     // Served to a LAN name on purpose.
@@ -107,25 +97,11 @@ async fn foreign_origins_are_refused() {
         "https://127.0.0.1:8080",
         "null",
     ] {
-        let a = call(
-            Config::default(),
-            "POST",
-            "/api/view",
-            &[host, ("origin", origin)],
-            TRIANGLE,
-        )
-        .await;
+        let a = post("/api/view", &[host, ("origin", origin)], TRIANGLE).await;
         assert_eq!(a.status, StatusCode::FORBIDDEN, "{origin}: {}", a.body);
         assert_eq!(kind(&a), "forbidden");
     }
-    let a = call(
-        Config::default(),
-        "POST",
-        "/api/view",
-        &[("sec-fetch-site", "same-site")],
-        TRIANGLE,
-    )
-    .await;
+    let a = post("/api/view", &[("sec-fetch-site", "same-site")], TRIANGLE).await;
     assert_eq!(a.status, StatusCode::FORBIDDEN);
     // The page's own requests.
     let own = [
@@ -146,14 +122,7 @@ async fn only_part_file_types_are_taken() {
         "multipart/form-data; boundary=x",
         "text/html",
     ] {
-        let a = call(
-            Config::default(),
-            "POST",
-            "/api/plan",
-            &[("content-type", ct)],
-            TRIANGLE,
-        )
-        .await;
+        let a = post("/api/plan", &[("content-type", ct)], TRIANGLE).await;
         assert_eq!(a.status, StatusCode::UNSUPPORTED_MEDIA_TYPE, "{ct}");
         assert_eq!(kind(&a), "unsupported-media-type");
     }
@@ -163,25 +132,11 @@ async fn only_part_file_types_are_taken() {
         "application/octet-stream",
         "Application/JSON",
     ] {
-        let a = call(
-            Config::default(),
-            "POST",
-            "/api/plan",
-            &[("content-type", ct)],
-            TRIANGLE,
-        )
-        .await;
+        let a = post("/api/plan", &[("content-type", ct)], TRIANGLE).await;
         assert_eq!(a.status, StatusCode::OK, "{ct}: {}", a.body);
     }
     let svg = r#"<svg xmlns="http://www.w3.org/2000/svg"><rect width="4" height="2"/></svg>"#;
-    let a = call(
-        Config::default(),
-        "POST",
-        "/api/analyze",
-        &[("content-type", "image/svg+xml")],
-        svg,
-    )
-    .await;
+    let a = post("/api/analyze", &[("content-type", "image/svg+xml")], svg).await;
     assert_eq!(a.status, StatusCode::OK, "{}", a.body);
 }
 
@@ -213,14 +168,7 @@ async fn every_answer_has_the_security_headers() {
 async fn text_from_the_part_is_escaped_in_every_file_of_its_report() {
     let evil = r#"{"name": "<img src=x onerror=alert(1)>&\"'", "units": "<script>alert(2)</script>",
         "polygon": [[0, 0], [4, 0], [1, 3]]}"#;
-    let a = call(
-        Config::default(),
-        "POST",
-        "/api/report?bundle=json",
-        &[],
-        evil,
-    )
-    .await;
+    let a = post("/api/report?bundle=json", &[], evil).await;
     assert_eq!(a.status, StatusCode::OK, "{}", a.body);
     let v: Value = serde_json::from_str(&a.body).unwrap();
     let files = v["files"].as_array().unwrap();
@@ -241,6 +189,6 @@ async fn text_from_the_part_is_escaped_in_every_file_of_its_report() {
         index.contains("&lt;script&gt;alert(2)&lt;/script&gt;"),
         "the units are shown, escaped"
     );
-    let a = call(Config::default(), "POST", "/api/report", &[], evil).await;
+    let a = post("/api/report", &[], evil).await;
     assert!(!a.body.contains("<script") && !a.body.contains("<img"));
 }
