@@ -119,6 +119,16 @@ fn tables_show_angles_to_a_hundredth_and_units() {
 }
 
 #[test]
+fn a_byte_order_mark_is_taken_in_json_parts() {
+    // Refused as "not valid JSON" (while the SVG reader took one).
+    let v = json(&graspfn(
+        &["analyze", "-", "--json"],
+        Some("\u{feff}{\"name\": \"tri\", \"polygon\": [[0,0],[3,0],[0,2]]}"),
+    ));
+    assert_eq!(v["name"], "tri");
+}
+
+#[test]
 fn standard_input_is_read_for_a_dash() {
     let v = json(&graspfn(
         &["analyze", "-", "--json"],
@@ -135,6 +145,15 @@ fn bad_input_exits_2_with_file_and_place() {
         ("{\"polygon\": [[0,0],[1,0]", "truncated"),
         ("\u{0}\u{1}binary\u{ff}", "not valid JSON"),
         ("[1,2,3]", "JSON object"),
+        // The last of two equal keys was taken without a word.
+        (
+            "{\"polygon\": [[0,0],[4,0],[1,3]],\n \"polygon\": [[0,0],[1,0],[0,1]]}",
+            "line 2, column 10: ambiguous JSON: the key \"polygon\" is given twice",
+        ),
+        (
+            r#"{"boundary": [{"type": "segment", "from": [0,0], "to": [1,0], "to": [2,0]}]}"#,
+            "the key \"to\" is given twice",
+        ),
         (r#"{"polygon": [[0,0],[1,0],[2,0]]}"#, "collinear"),
         (r#"{"polygon": [[0,0],[1,"x"],[0,1]]}"#, "polygon vertex 1"),
         (

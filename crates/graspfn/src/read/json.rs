@@ -1,7 +1,8 @@
 //! The JSON part format of the conventions ("Part files"): a polygon shorthand, or a
 //! boundary of typed arcs, with optional holes and center of mass.
 //!
-//! The text is parsed by `serde_json` into a value and then walked by hand, so that every
+//! The text (after a byte order mark, if any) is parsed by `serde_json` into a value
+//! that refuses duplicate keys ([`crate::read::strict`]) and then walked by hand, so that every
 //! complaint names its place in the file's own terms (`boundary arc 3: 'to' must be
 //! [x, y]`). Syntax errors keep `serde_json`'s line and column.
 
@@ -10,6 +11,7 @@ use crate::error::PartError;
 use crate::geom::Point;
 use crate::part::{LoopInput, Part};
 use crate::read::input::PartInput;
+use crate::read::strict::Strict;
 use serde_json::{Map, Value};
 
 /// Parses a part file's text; `default_name` names a part whose file gives no name.
@@ -19,13 +21,17 @@ fn parse_part_bytes(bytes: &[u8], default_name: &str) -> Result<Part, PartError>
 
 /// Parses a part file's text into a part not yet validated.
 pub fn input_from_bytes(bytes: &[u8], default_name: &str) -> Result<PartInput, PartError> {
+    // A byte order mark, as editors on Windows write it (and the SVG reader takes).
+    let bytes = bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(bytes);
     if bytes.iter().all(|b| b.is_ascii_whitespace()) {
         return Err(PartError::new("", "the file is empty"));
     }
-    let value: Value = serde_json::from_slice(bytes).map_err(|e| {
+    let Strict(value) = serde_json::from_slice(bytes).map_err(|e| {
         let what = match e.classify() {
             serde_json::error::Category::Eof => "the JSON ends too early (truncated?)",
             serde_json::error::Category::Io => "could not be read",
+            // Only the duplicate keys of `Strict` are data errors.
+            serde_json::error::Category::Data => "ambiguous JSON",
             _ => "not valid JSON",
         };
         PartError::new(

@@ -13,6 +13,7 @@ pub mod dxf;
 pub mod input;
 pub mod json;
 pub mod nurbs;
+pub mod strict;
 pub mod svg;
 pub mod units;
 
