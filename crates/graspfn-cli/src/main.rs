@@ -89,6 +89,36 @@ struct ServeArgs {
     /// any. Requests for other names are refused, against DNS rebinding.
     #[arg(long, value_name = "NAME")]
     allow_host: Vec<String>,
+    /// How many requests may wait for a worker or run at once; past it, 503 at once.
+    #[arg(long, default_value_t = 128, value_name = "N")]
+    queue: usize,
+    /// How many MiB of bodies the requests waiting or running may hold; past it, 503 at
+    /// once.
+    #[arg(long, default_value_t = 256.0, value_name = "MIB")]
+    queue_mib: f64,
+    /// The longest a request's body may take to arrive, seconds (past it: 408).
+    #[arg(long, default_value_t = 60.0, value_name = "SECONDS")]
+    body_timeout: f64,
+    /// The longest a request's headers may take to arrive, seconds.
+    #[arg(long, default_value_t = 10.0, value_name = "SECONDS")]
+    header_timeout: f64,
+    /// Closes a connection on which nothing is read for this long, seconds (at least
+    /// the time limit and 10 s more).
+    #[arg(long, default_value_t = 60.0, value_name = "SECONDS")]
+    idle_timeout: f64,
+    /// Drops an answer (and its connection) the client does not read for this long,
+    /// seconds.
+    #[arg(long, default_value_t = 30.0, value_name = "SECONDS")]
+    write_timeout: f64,
+    /// The most connections open at once; one more gets 503.
+    #[arg(long, default_value_t = 256, value_name = "N")]
+    max_connections: usize,
+    /// The longest part name or units taken, bytes.
+    #[arg(long, default_value_t = 1024, value_name = "BYTES")]
+    max_name: usize,
+    /// The largest answer, MiB.
+    #[arg(long, default_value_t = 128.0, value_name = "MIB")]
+    max_answer_mib: f64,
 }
 
 /// How to read a drawing.
@@ -216,25 +246,47 @@ fn report(
 
 /// `graspfn serve`: runs until Ctrl-C; exit 2 when the address cannot be had.
 fn serve(args: ServeArgs) -> ExitCode {
-    let ServeArgs {
-        port,
-        host,
-        max_body_mib: mib,
-        time_limit: secs,
-        workers,
-        allow_host,
-    } = args;
-    let mut config = graspfn_web::Config::default();
-    if !(mib.is_finite() && mib > 0.0 && secs.is_finite() && secs > 0.0 && secs < 1e9) {
-        eprintln!("error: --max-body-mib and --time-limit must be positive numbers");
-        return ExitCode::from(2);
-    }
-    config.body_limit = (mib * 1024.0 * 1024.0).min(usize::MAX as f64) as usize;
-    config.time_limit = std::time::Duration::from_secs_f64(secs);
-    if let Some(n) = workers.filter(|&n| n > 0) {
-        config.workers = n;
-    }
-    config.allowed_hosts = allow_host;
+    let secs = |name: &str, x: f64| {
+        if x.is_finite() && x > 0.0 && x < 1e9 {
+            Ok(std::time::Duration::from_secs_f64(x))
+        } else {
+            Err(format!("--{name} must be a positive number of seconds"))
+        }
+    };
+    let mib = |name: &str, x: f64| {
+        if x.is_finite() && x > 0.0 {
+            Ok((x * 1024.0 * 1024.0).min(usize::MAX as f64) as usize)
+        } else {
+            Err(format!("--{name} must be a positive number"))
+        }
+    };
+    let d = graspfn_web::Config::default();
+    let workers = args.workers.filter(|&n| n > 0).unwrap_or(d.workers);
+    let config = (|| -> Result<graspfn_web::Config, String> {
+        Ok(graspfn_web::Config {
+            body_limit: mib("max-body-mib", args.max_body_mib)?,
+            time_limit: secs("time-limit", args.time_limit)?,
+            workers,
+            queue: args.queue.max(1),
+            queue_bytes: mib("queue-mib", args.queue_mib)?,
+            body_timeout: secs("body-timeout", args.body_timeout)?,
+            header_timeout: secs("header-timeout", args.header_timeout)?,
+            idle_timeout: secs("idle-timeout", args.idle_timeout)?,
+            write_timeout: secs("write-timeout", args.write_timeout)?,
+            max_connections: args.max_connections.max(1),
+            max_name: args.max_name,
+            answer_limit: mib("max-answer-mib", args.max_answer_mib)?,
+            allowed_hosts: args.allow_host.clone(),
+        })
+    })();
+    let config = match config {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let (host, port) = (args.host, args.port);
     match graspfn_web::run(&host, port, config) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

@@ -29,9 +29,10 @@ use axum::Router;
 use graspfn::read::{self, Format, Loaded, ReadOptions};
 use graspfn::report::{self, json, ReportOptions};
 use graspfn::{analyze, Analysis, PlanKind};
-use http_body_util::{BodyExt, LengthLimitError, Limited};
+use http_body_util::BodyExt;
 use serde::Serialize;
 use std::path::Path;
+use tokio::sync::OwnedSemaphorePermit;
 
 /// The API's routes.
 pub fn routes() -> Router<AppState> {
@@ -51,6 +52,7 @@ pub fn routes() -> Router<AppState> {
 /// | 404 | `not-found` | no such route |
 /// | 403 | `forbidden` | a request from another web page or for another host ([`crate::guard`]) |
 /// | 405 | `method-not-allowed` | e.g. `GET /api/analyze` |
+/// | 408 | `timeout` | the body did not arrive within the body timeout |
 /// | 413 | `too-large` | the body is larger than the limit |
 /// | 415 | `unsupported-media-type` | a body that is not posted as a part file's type ([`crate::guard`]) |
 /// | 422 | `no-plan` | the part has no plan (exit status 1), with the reason |
@@ -345,26 +347,72 @@ pub fn sniff(bytes: &[u8]) -> Format {
     Format::Json
 }
 
-/// Reads the body, at most `limit` bytes: 413 past it.
-async fn read_body(headers: &HeaderMap, body: Body, limit: usize) -> Result<Bytes, ApiError> {
-    if let Some(len) = headers
+/// Reads the body, at most [`Config::body_limit`](crate::Config::body_limit) bytes,
+/// within [`Config::body_timeout`](crate::Config::body_timeout) (408 past it).
+///
+/// A larger body gets 413, but only after it has been read and thrown away, up to
+/// [`DRAIN`] times the limit: a client that sends its body whole before reading the
+/// answer (Python's urllib, Node's `fetch`) would otherwise find the connection closed
+/// under it and never see the error. A client that waits for `100 Continue`, or declares
+/// a body beyond the drain, is answered at once.
+async fn read_body(
+    headers: &HeaderMap,
+    body: Body,
+    config: &crate::Config,
+) -> Result<Bytes, ApiError> {
+    let limit = config.body_limit;
+    let drain = limit.saturating_mul(DRAIN) as u64;
+    let declared = headers
         .get(header::CONTENT_LENGTH)
         .and_then(|v| v.to_str().ok())
-        .and_then(|v| v.parse::<u64>().ok())
-    {
-        if len > limit as u64 {
-            return Err(ApiError::too_large(limit));
-        }
+        .and_then(|v| v.parse::<u64>().ok());
+    let waits = headers
+        .get(header::EXPECT)
+        .is_some_and(|v| v.as_bytes().eq_ignore_ascii_case(b"100-continue"));
+    if declared.is_some_and(|n| n > limit as u64 && (waits || n > drain)) {
+        return Err(ApiError::too_large(limit));
     }
-    match Limited::new(body, limit).collect().await {
-        Ok(c) => Ok(c.to_bytes()),
-        Err(e) if e.downcast_ref::<LengthLimitError>().is_some() => Err(ApiError::too_large(limit)),
-        Err(e) => Err(ApiError::bad(
-            "body",
-            format!("could not read the request: {e}"),
+    let read = async move {
+        let mut body = body;
+        let mut buf: Vec<u8> = Vec::new();
+        let mut seen = 0u64;
+        while let Some(frame) = body.frame().await {
+            let frame = frame
+                .map_err(|e| ApiError::bad("body", format!("could not read the request: {e}")))?;
+            if let Ok(data) = frame.into_data() {
+                seen += data.len() as u64;
+                if seen > limit as u64 {
+                    buf = Vec::new();
+                    if seen > drain {
+                        break;
+                    }
+                } else {
+                    buf.extend_from_slice(&data);
+                }
+            }
+        }
+        if seen > limit as u64 {
+            Err(ApiError::too_large(limit))
+        } else {
+            Ok(Bytes::from(buf))
+        }
+    };
+    match tokio::time::timeout(config.body_timeout, read).await {
+        Ok(r) => r,
+        Err(_) => Err(ApiError::new(
+            StatusCode::REQUEST_TIMEOUT,
+            "timeout",
+            format!(
+                "the request's body did not arrive within {} s (graspfn serve --body-timeout)",
+                config.body_timeout.as_secs_f64()
+            ),
         )),
     }
 }
+
+/// How many times the body limit an oversized body is read (and thrown away) before its
+/// 413 is sent.
+pub const DRAIN: usize = 4;
 
 /// A part read and analysed.
 pub struct Analysed {
@@ -376,9 +424,22 @@ pub struct Analysed {
 
 /// Reads a part from a body and analyses it (on a worker thread): 400 for the reader's
 /// errors, renamed into the file's own places for the analysis's.
-pub fn load(bytes: &[u8], p: &Params) -> Result<Analysed, ApiError> {
+pub fn load(bytes: &[u8], p: &Params, max_name: usize) -> Result<Analysed, ApiError> {
     let format = p.format.unwrap_or_else(|| sniff(bytes));
     let loaded = read::parse_bytes(bytes, format, &p.stem, &p.read).map_err(ApiError::part)?;
+    let part = &loaded.part;
+    for (what, text) in [("name", Some(&part.name)), ("units", part.units.as_ref())] {
+        if let Some(t) = text.filter(|t| t.len() > max_name) {
+            return Err(ApiError::bad(
+                what,
+                format!(
+                    "the part's {what} is {} bytes long; this server takes up to {max_name} \
+                     (it is written into every picture of a report)",
+                    t.len()
+                ),
+            ));
+        }
+    }
     let analysis = match analyze(&loaded.part) {
         Ok(analysis) => analysis,
         Err(graspfn::Error::Part(e)) => return Err(ApiError::part(loaded.rename(e))),
@@ -397,11 +458,61 @@ pub fn load(bytes: &[u8], p: &Params) -> Result<Analysed, ApiError> {
     Ok(Analysed { loaded, analysis })
 }
 
-/// Runs `f` on a blocking worker thread: waits at most the time limit for a free
-/// worker (503 past it), then at most the time limit for the answer (504 past it).
-/// The worker's permit moves into the thread, so a computation past its limit keeps
-/// its worker until it really ends.
-pub async fn compute<T, F>(state: &AppState, f: F) -> Result<T, ApiError>
+/// A request's place in the queue: one of [`Config::queue`](crate::Config::queue)
+/// places and its body's share of [`Config::queue_bytes`](crate::Config::queue_bytes).
+pub struct Place {
+    _count: OwnedSemaphorePermit,
+    _bytes: OwnedSemaphorePermit,
+}
+
+/// Takes a place in the queue of requests for a computation before the body is read: 503
+/// at once when `queue` requests already wait or run, or when their bodies (by their
+/// declared length, else the body limit) would pass `queue_bytes`, so that a crowd of
+/// bodies never piles up in memory.
+pub fn queue_place(state: &AppState, headers: &HeaderMap) -> Result<Place, ApiError> {
+    let c = &state.config;
+    let busy = |why: String| {
+        ApiError::new(
+            StatusCode::SERVICE_UNAVAILABLE,
+            "busy",
+            format!("the server is busy: {why}: try again later"),
+        )
+    };
+    let count = state.queue.clone().try_acquire_owned().map_err(|_| {
+        busy(format!(
+            "{} requests are already waiting or running (graspfn serve --queue raises it)",
+            c.queue
+        ))
+    })?;
+    let len = headers
+        .get(header::CONTENT_LENGTH)
+        .and_then(|v| v.to_str().ok())
+        .and_then(|v| v.parse::<u64>().ok())
+        .map_or(c.body_limit, |n| n.min(c.body_limit as u64) as usize);
+    let kib = len.div_ceil(1024).clamp(1, crate::queue_kib(c)) as u32;
+    let bytes = state
+        .queue_bytes
+        .clone()
+        .try_acquire_many_owned(kib)
+        .map_err(|_| {
+            busy(format!(
+                "the bodies of the requests waiting or running hold its {} MiB for them \
+             (graspfn serve --queue-mib raises it)",
+                c.queue_bytes >> 20
+            ))
+        })?;
+    Ok(Place {
+        _count: count,
+        _bytes: bytes,
+    })
+}
+
+/// Runs `f` on a blocking worker thread, holding its place in the queue: waits at most
+/// the time limit for a free worker (503 past it), then at most the time limit for the
+/// answer (504 past it). The computation runs under the same deadline
+/// ([`graspfn::cancel`]), so past its limit it stops at its next checkpoint and frees
+/// its worker at once.
+pub async fn compute<T, F>(state: &AppState, place: Place, f: F) -> Result<T, ApiError>
 where
     T: Send + 'static,
     F: FnOnce() -> Result<T, ApiError> + Send + 'static,
@@ -427,9 +538,20 @@ where
             ))
         }
     };
+    let timeout = move || {
+        ApiError::new(
+            StatusCode::GATEWAY_TIMEOUT,
+            "timeout",
+            format!(
+                "the computation took longer than this server's time limit of {secs} s \
+                 (graspfn serve --time-limit raises it; the command line has no limit)"
+            ),
+        )
+    };
+    let deadline = std::time::Instant::now() + limit;
     let task = tokio::task::spawn_blocking(move || {
-        let _permit = permit;
-        f()
+        let _permits = (permit, place);
+        graspfn::cancel::with_deadline(deadline, f).unwrap_or_else(|_| Err(timeout()))
     });
     match tokio::time::timeout(limit, task).await {
         Ok(Ok(r)) => r,
@@ -449,52 +571,60 @@ where
                 format!("internal error in graspfn ({msg}); please report it with the part file"),
             ))
         }
-        Err(_) => Err(ApiError::new(
-            StatusCode::GATEWAY_TIMEOUT,
-            "timeout",
-            format!(
-                "the computation took longer than this server's time limit of {secs} s \
-                 (graspfn serve --time-limit raises it; the command line has no limit)"
-            ),
-        )),
+        Err(_) => Err(timeout()),
     }
 }
 
-/// Pretty JSON and a newline, as the command line prints it.
-fn json_response<T: Serialize>(v: &T) -> Response {
+/// An answer of `content_type`, unless it is larger than
+/// [`Config::answer_limit`](crate::Config::answer_limit) (422 `answer-too-large`).
+fn answer(body: String, content_type: &'static str, limit: usize) -> Result<Response, ApiError> {
+    if body.len() > limit {
+        return Err(ApiError::new(
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "answer-too-large",
+            format!(
+                "the answer would be {} bytes, more than this server's limit of {limit} \
+                 (the command line has no limit)",
+                body.len()
+            ),
+        ));
+    }
+    Ok((
+        [(header::CONTENT_TYPE, HeaderValue::from_static(content_type))],
+        body,
+    )
+        .into_response())
+}
+
+/// Pretty JSON and a newline, as the command line prints it, within the answer limit.
+fn json_response<T: Serialize>(v: &T, limit: usize) -> Result<Response, ApiError> {
     match serde_json::to_string_pretty(v) {
         Ok(mut s) => {
             s.push('\n');
-            (
-                [(
-                    header::CONTENT_TYPE,
-                    HeaderValue::from_static("application/json"),
-                )],
-                s,
-            )
-                .into_response()
+            answer(s, "application/json", limit)
         }
-        Err(e) => ApiError::new(
+        Err(e) => Err(ApiError::new(
             StatusCode::INTERNAL_SERVER_ERROR,
             "internal",
             format!("could not write JSON: {e}"),
-        )
-        .into_response(),
+        )),
     }
 }
 
 type Q = Result<Query<Vec<(String, String)>>, QueryRejection>;
 
+/// The request's parameters, its place in the queue and its body.
 async fn prepare(
     state: &AppState,
     q: Q,
     route: Route,
     headers: &HeaderMap,
     body: Body,
-) -> Result<(Params, Bytes), ApiError> {
+) -> Result<(Params, Place, Bytes), ApiError> {
     let p = parse_params(q, route)?;
-    let bytes = read_body(headers, body, state.config.body_limit).await?;
-    Ok((p, bytes))
+    let place = queue_place(state, headers)?;
+    let bytes = read_body(headers, body, &state.config).await?;
+    Ok((p, place, bytes))
 }
 
 async fn analyze_route(
@@ -503,12 +633,13 @@ async fn analyze_route(
     headers: HeaderMap,
     body: Body,
 ) -> Result<Response, ApiError> {
-    let (p, bytes) = prepare(&state, q, Route::Analyze, &headers, body).await?;
-    let r = compute(&state, move || {
-        load(&bytes, &p).map(|a| json::analysis_report(&a.analysis))
+    let (p, place, bytes) = prepare(&state, q, Route::Analyze, &headers, body).await?;
+    let max_name = state.config.max_name;
+    let r = compute(&state, place, move || {
+        load(&bytes, &p, max_name).map(|a| json::analysis_report(&a.analysis))
     })
     .await?;
-    Ok(json_response(&r))
+    json_response(&r, state.config.answer_limit)
 }
 
 async fn plan_route(
@@ -517,9 +648,10 @@ async fn plan_route(
     headers: HeaderMap,
     body: Body,
 ) -> Result<Response, ApiError> {
-    let (p, bytes) = prepare(&state, q, Route::Plan, &headers, body).await?;
-    let r = compute(&state, move || {
-        let a = load(&bytes, &p)?;
+    let (p, place, bytes) = prepare(&state, q, Route::Plan, &headers, body).await?;
+    let max_name = state.config.max_name;
+    let r = compute(&state, place, move || {
+        let a = load(&bytes, &p, max_name)?;
         let kind = if p.push_grasp {
             PlanKind::PushGrasp
         } else {
@@ -534,7 +666,7 @@ async fn plan_route(
         }
     })
     .await?;
-    Ok(json_response(&r))
+    json_response(&r, state.config.answer_limit)
 }
 
 /// One file of a report bundle.
@@ -557,10 +689,11 @@ async fn report_route(
     headers: HeaderMap,
     body: Body,
 ) -> Result<Response, ApiError> {
-    let (p, bytes) = prepare(&state, q, Route::Report, &headers, body).await?;
+    let (p, place, bytes) = prepare(&state, q, Route::Report, &headers, body).await?;
     let bundle = p.bundle_json;
-    let r = compute(&state, move || {
-        let a = load(&bytes, &p)?;
+    let max_name = state.config.max_name;
+    let r = compute(&state, place, move || {
+        let a = load(&bytes, &p, max_name)?;
         let mut opts = ReportOptions::default();
         if let Some(s) = &p.starts {
             opts.starts_deg = s.clone();
@@ -571,24 +704,20 @@ async fn report_route(
     .await?;
     let (rep, warnings) = r;
     if bundle {
-        return Ok(json_response(&Bundle {
-            files: rep
-                .files
-                .into_iter()
-                .map(|(name, content)| BundleFile { name, content })
-                .collect(),
-            warnings,
-        }));
+        let files = rep
+            .files
+            .into_iter()
+            .map(|(name, content)| BundleFile { name, content });
+        return json_response(
+            &Bundle {
+                files: files.collect(),
+                warnings,
+            },
+            state.config.answer_limit,
+        );
     }
     let page = rep.file("index.html").unwrap_or_default().to_string();
-    Ok((
-        [(
-            header::CONTENT_TYPE,
-            HeaderValue::from_static("text/html; charset=utf-8"),
-        )],
-        page,
-    )
-        .into_response())
+    answer(page, "text/html; charset=utf-8", state.config.answer_limit)
 }
 
 async fn view_route(
@@ -597,13 +726,14 @@ async fn view_route(
     headers: HeaderMap,
     body: Body,
 ) -> Result<Response, ApiError> {
-    let (p, bytes) = prepare(&state, q, Route::View, &headers, body).await?;
-    let r = compute(&state, move || {
-        let a = load(&bytes, &p)?;
+    let (p, place, bytes) = prepare(&state, q, Route::View, &headers, body).await?;
+    let max_name = state.config.max_name;
+    let r = compute(&state, place, move || {
+        let a = load(&bytes, &p, max_name)?;
         Ok(view::view(&a.loaded, &a.analysis, p.starts.as_deref()))
     })
     .await?;
-    Ok(json_response(&r))
+    json_response(&r, state.config.answer_limit)
 }
 
 /// `GET /api/limits`.
@@ -612,16 +742,24 @@ struct Limits {
     body_limit_bytes: usize,
     time_limit_s: f64,
     workers: usize,
+    queue: usize,
+    max_name_bytes: usize,
+    answer_limit_bytes: usize,
     version: &'static str,
 }
 
-async fn limits_route(State(state): State<AppState>) -> Response {
-    json_response(&Limits {
-        body_limit_bytes: state.config.body_limit,
-        time_limit_s: state.config.time_limit.as_secs_f64(),
-        workers: state.config.workers,
+async fn limits_route(State(state): State<AppState>) -> Result<Response, ApiError> {
+    let c = &state.config;
+    let limits = Limits {
+        body_limit_bytes: c.body_limit,
+        time_limit_s: c.time_limit.as_secs_f64(),
+        workers: c.workers,
+        queue: c.queue,
+        max_name_bytes: c.max_name,
+        answer_limit_bytes: c.answer_limit,
         version: env!("CARGO_PKG_VERSION"),
-    })
+    };
+    json_response(&limits, usize::MAX)
 }
 
 #[cfg(test)]

@@ -119,7 +119,7 @@ fn refusal(method: &Method, h: &HeaderMap, allowed: &[String]) -> Option<Respons
     None
 }
 
-/// The middleware: refuses what [`refusal`] says, and adds the security headers to every
+/// The middleware: refuses what the module says, and adds the security headers to every
 /// answer.
 pub async fn guard(State(state): State<AppState>, req: Request, next: Next) -> Response {
     let mut r = match refusal(req.method(), req.headers(), &state.config.allowed_hosts) {

@@ -3,8 +3,11 @@
 //! (404, 405), the page's assets, the animation's exactness, and fifty requests at once
 //! on a real server.
 
+mod common;
+
 use axum::body::Body;
 use axum::http::{header, Request, StatusCode};
+use common::http;
 use graspfn::read::{parse_bytes, Format, ReadOptions};
 use graspfn::report::{build_report, json, ReportOptions};
 use graspfn::{analyze, PlanKind};
@@ -398,7 +401,7 @@ fn regular(n: usize) -> Vec<u8> {
 }
 
 #[tokio::test]
-async fn too_slow_gives_504_and_a_busy_server_503() {
+async fn too_slow_gives_504_and_frees_its_worker() {
     let big = regular(100_000);
     let config = Config {
         time_limit: Duration::from_millis(30),
@@ -427,27 +430,21 @@ async fn too_slow_gives_504_and_a_busy_server_503() {
             .contains("time limit of 0.03 s"),
         "{j}"
     );
-    // The slow computation still holds the one worker: the next request waits for it no
-    // longer than the time limit, and says the server is busy.
+    // The slow computation stopped at its limit (graspfn::cancel): the one worker is
+    // free for the next request at once (it used to hold it until the end, and the next
+    // request waited out the limit for its 503).
     let flint = std::fs::read(root().join("examples/flint.json")).unwrap();
-    let res = app.clone().oneshot(req(flint.clone())).await.unwrap();
-    assert_eq!(res.status(), StatusCode::SERVICE_UNAVAILABLE);
-    let body = axum::body::to_bytes(res.into_body(), usize::MAX)
-        .await
-        .unwrap();
-    let j: Value = serde_json::from_slice(&body).unwrap();
-    assert_eq!(j["kind"], "busy");
-    // Once it ends the worker is free again.
     let mut ok = false;
-    for _ in 0..200 {
-        tokio::time::sleep(Duration::from_millis(50)).await;
+    let t0 = std::time::Instant::now();
+    for _ in 0..20 {
         let res = app.clone().oneshot(req(flint.clone())).await.unwrap();
         if res.status() == StatusCode::OK {
             ok = true;
             break;
         }
+        tokio::time::sleep(Duration::from_millis(50)).await;
     }
-    assert!(ok, "the worker came back");
+    assert!(ok, "the worker came back within {:?}", t0.elapsed());
 }
 
 #[tokio::test]
@@ -617,41 +614,9 @@ async fn the_animation_follows_the_exact_transfer_functions() {
     }
 }
 
-/// A bare HTTP/1.1 request over TCP; the status and the body.
-async fn http(addr: std::net::SocketAddr, path: &str, body: &[u8]) -> (u16, Vec<u8>) {
-    use tokio::io::{AsyncReadExt, AsyncWriteExt};
-    let mut s = tokio::net::TcpStream::connect(addr).await.unwrap();
-    let head = format!(
-        "POST {path} HTTP/1.1\r\nHost: {addr}\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
-        body.len()
-    );
-    s.write_all(head.as_bytes()).await.unwrap();
-    s.write_all(body).await.unwrap();
-    let mut out = Vec::new();
-    s.read_to_end(&mut out).await.unwrap();
-    let text = String::from_utf8_lossy(&out);
-    let status: u16 = text
-        .split(' ')
-        .nth(1)
-        .and_then(|c| c.parse().ok())
-        .unwrap_or(0);
-    let at = out
-        .windows(4)
-        .position(|w| w == b"\r\n\r\n")
-        .map(|i| i + 4)
-        .unwrap_or(out.len());
-    (status, out[at..].to_vec())
-}
-
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn fifty_requests_at_once_on_a_real_server() {
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
-    let addr = listener.local_addr().unwrap();
-    let server = tokio::spawn(async move {
-        axum::serve(listener, router(Config::default()))
-            .await
-            .unwrap()
-    });
+    let addr = common::start(Config::default()).await;
     let parts: Vec<(Vec<u8>, Expected)> = examples()
         .iter()
         .map(|p| {
@@ -713,5 +678,4 @@ async fn fifty_requests_at_once_on_a_real_server() {
         answered += 1;
     }
     assert_eq!(answered, 50);
-    server.abort();
 }

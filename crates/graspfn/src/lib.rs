@@ -5,7 +5,8 @@
 //! stage is a folder, and depends only on the stages above it in this drawing:
 //!
 //! ```text
-//!  geom, tolerance, error          the ground: points, angles, exact orientation, tolerances
+//!  geom, tolerance, error, cancel  the ground: points, angles, exact orientation, tolerances,
+//!                                  deadlines
 //!        │
 //!  curve/                          arcs, rational Bézier geometry, Bernstein roots, pieces    §2.2
 //!        │
@@ -44,6 +45,7 @@
 //! frame, the jaw direction `θ` with jaw normal `n(θ) = (−sin θ, cos θ)`.
 
 pub mod analysis;
+pub mod cancel;
 pub mod curve;
 pub mod error;
 pub mod extrema;

@@ -225,6 +225,7 @@ fn point_at(c: &Chain, f: &Feat, phi: f64) -> Point {
 
 /// The hull of two convex chains.
 fn merge(a: &Chain, b: &Chain, tol: &Tolerance) -> Chain {
+    crate::cancel::checkpoint();
     let fa = feats(a);
     let fb = feats(b);
     let start = fa[0].lo;

@@ -57,6 +57,7 @@ pub fn pair_runs(
     tol: &Tolerance,
     out: &mut Vec<Run>,
 ) -> Result<(), Unresolved> {
+    crate::cancel::checkpoint();
     match (a, b) {
         (Support::Point(p), Support::Point(q)) => {
             match rel {

@@ -254,6 +254,7 @@ fn chain(
 /// ramp that follows), and over the ends (starts extended into the ramp before): linear
 /// in `bps.len()`.
 fn widest_under(bps: &[Breakpoint], k: usize, limit: f64, cap: f64) -> Option<((f64, f64), bool)> {
+    crate::cancel::checkpoint();
     let mut best: Option<((f64, f64), f64, bool)> = None;
     let mut consider = |iv: (f64, f64), img: f64, in_ramp: bool| {
         if img >= limit || width(iv) > cap + STRICT || iv.1 <= iv.0 {

@@ -107,6 +107,7 @@ pub fn check(oracle: &Oracle, e: &Extrema, center: Option<Point>) -> Result<usiz
     };
     let h = p / GRID as f64;
     for run in &runs {
+        crate::cancel::checkpoint();
         let w = run.to - run.from;
         let beside = BESIDE.min(0.25 * w);
         let mut points = vec![

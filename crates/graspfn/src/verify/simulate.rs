@@ -116,6 +116,7 @@ pub fn check_plan(
     let mut count = 0;
     for errors in &patterns {
         for &phi0 in &starts {
+            crate::cancel::checkpoint();
             let mut phi = phi0;
             let mut last = 0.0;
             for (alpha, e) in plan.actions.iter().zip(errors) {
