@@ -24,6 +24,7 @@
 //! |---|---|
 //! | [`guard`] | who may call: `Host`, `Origin`, content types; the security headers |
 //! | [`listen`] | the accept loop: connection limit, header, idle and write timeouts |
+//! | [`protocol`] | hyper's own error answers (400, 414, 431) made JSON |
 //! | [`api`] | the routes, the queue, the workers |
 //! | [`view`] | what the page shows |
 //! | [`assets`] | the page, its script and styles, the examples |
@@ -32,6 +33,7 @@ pub mod api;
 pub mod assets;
 pub mod guard;
 pub mod listen;
+pub mod protocol;
 pub mod view;
 
 use axum::Router;

@@ -8,6 +8,7 @@
 //!
 //! Written on hyper directly because `axum::serve` offers none of these.
 
+use crate::protocol::JsonErrors;
 use crate::Config;
 use axum::Router;
 use hyper_util::rt::{TokioIo, TokioTimer};
@@ -159,7 +160,7 @@ pub async fn serve(
         let service = TowerToHyperService::new(app.clone());
         tokio::spawn(async move {
             let _slot = slot;
-            let io = TokioIo::new(Timed::new(stream, idle, write));
+            let io = TokioIo::new(JsonErrors::new(Timed::new(stream, idle, write)));
             let _ = hyper::server::conn::http1::Builder::new()
                 .timer(TokioTimer::new())
                 .header_read_timeout(header)

@@ -222,3 +222,36 @@ async fn long_names_are_refused() {
     assert_eq!(status, 400);
     assert!(String::from_utf8_lossy(&body).contains("name is 2000 bytes"));
 }
+
+/// Sends `raw` and reads the whole answer.
+async fn raw(addr: std::net::SocketAddr, raw: &[u8]) -> (u16, Vec<u8>) {
+    let mut s = TcpStream::connect(addr).await.unwrap();
+    let _ = s.write_all(raw).await;
+    let mut out = Vec::new();
+    let _ = tokio::time::timeout(Duration::from_secs(5), s.read_to_end(&mut out)).await;
+    parse(&out)
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn protocol_errors_are_json_too() {
+    // They came back with empty bodies, though every error is JSON.
+    let addr = start(Config::default()).await;
+    let long = format!(
+        "GET /{} HTTP/1.1\r\nHost: localhost\r\n\r\n",
+        "a".repeat(70_000)
+    );
+    let mut many = String::from("GET / HTTP/1.1\r\nHost: localhost\r\n");
+    for i in 0..2000 {
+        many.push_str(&format!("X-{i}: {}\r\n", "v".repeat(100)));
+    }
+    many.push_str("\r\n");
+    for (what, request, status, want) in [
+        ("garbage", "GARBAGE\r\n\r\n".to_string(), 400, "bad-request"),
+        ("a long URL", long, 414, "uri-too-long"),
+        ("many headers", many, 431, "headers-too-large"),
+    ] {
+        let (got, body) = raw(addr, request.as_bytes()).await;
+        assert_eq!(got, status, "{what}: {}", String::from_utf8_lossy(&body));
+        assert_eq!(kind(&body), want, "{what}");
+    }
+}
