@@ -135,6 +135,10 @@ struct ReadArgs {
     /// where the file says how long its unit is, and taken to be in it where not.
     #[arg(long, value_name = "U")]
     units: Option<String>,
+    /// SVG and DXF: ends of pieces this close (a length in the part's units) are joined
+    /// into one outline; by default 1e-6 of the drawing's size.
+    #[arg(long, value_name = "LEN")]
+    join_tolerance: Option<f64>,
 }
 
 impl ReadArgs {
@@ -143,6 +147,7 @@ impl ReadArgs {
             element: self.element,
             layer: self.layer,
             units: self.units,
+            join_tolerance: self.join_tolerance,
         }
     }
 }

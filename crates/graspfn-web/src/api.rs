@@ -8,8 +8,8 @@
 //!   (`.json`, `.svg`, `.dxf`), else sniffed from the content ([`sniff`]);
 //! * `name=FILE`: the file's name: its stem names a part whose file gives no name (as
 //!   the command line names it after its file), its extension may give the format;
-//! * `element=ID`, `layer=NAME`, `units=U`: the command line's `--element`, `--layer`,
-//!   `--units`;
+//! * `element=ID`, `layer=NAME`, `units=U`, `join_tolerance=LEN`: the command line's
+//!   `--element`, `--layer`, `--units`, `--join-tolerance`;
 //! * `/api/plan`: `push_grasp=true` (or `kind=push-grasp`) for a push-grasp plan;
 //! * `/api/report`: `bundle=json` for every file of the report as JSON instead of the
 //!   HTML page, `starts=0,90,40,180` for the traces (`--starts`);
@@ -252,6 +252,17 @@ fn parse_params(
             ("element", _) => p.read.element = Some(v.clone()),
             ("layer", _) => p.read.layer = Some(v.clone()),
             ("units", _) => p.read.units = Some(v.clone()),
+            ("join_tolerance" | "join-tolerance", _) => {
+                p.read.join_tolerance = match v.trim().parse::<f64>() {
+                    Ok(x) if x.is_finite() && x > 0.0 => Some(x),
+                    _ => {
+                        return Err(ApiError::bad(
+                            k,
+                            format!("'{v}' is not a positive length"),
+                        ))
+                    }
+                }
+            }
             ("push_grasp" | "push-grasp", Route::Plan) => p.push_grasp = truthy(k, v)?,
             ("kind", Route::Plan) => {
                 p.push_grasp = match v.as_str() {
@@ -311,10 +322,10 @@ fn parse_params(
 
 fn known(route: Route) -> &'static str {
     match route {
-        Route::Analyze => "format, name, element, layer, units",
-        Route::Plan => "format, name, element, layer, units, push_grasp, kind",
-        Route::Report => "format, name, element, layer, units, bundle, starts",
-        Route::View => "format, name, element, layer, units, starts",
+        Route::Analyze => "format, name, element, layer, units, join_tolerance",
+        Route::Plan => "format, name, element, layer, units, join_tolerance, push_grasp, kind",
+        Route::Report => "format, name, element, layer, units, join_tolerance, bundle, starts",
+        Route::View => "format, name, element, layer, units, join_tolerance, starts",
     }
 }
 

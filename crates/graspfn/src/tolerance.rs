@@ -50,6 +50,11 @@ pub struct Tolerance {
 
 /// Relative join tolerance.
 pub const JOIN_REL: f64 = 1e-9;
+/// The default join tolerance of drawings, relative to the drawing's size: CAD exports
+/// close their loops within `1e-7` to `1e-4` of a unit (coordinates written to six
+/// decimals, splines fitted to a tolerance), far more than the rounding [`JOIN_REL`]
+/// allows; the readers close such gaps (with a warning that gives the largest).
+pub const JOIN_DRAWING_REL: f64 = 1e-6;
 /// Relative area tolerance (of `size²`).
 pub const AREA_REL: f64 = 1e-12;
 /// Absolute angle tolerance, radians.

@@ -8,7 +8,7 @@ use crate::part::{LoopInput, Part};
 
 /// Choices that a file cannot make for itself (the command line's `--element`,
 /// `--layer` and `--units`).
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct ReadOptions {
     /// SVG: the `id` of the element whose outline is the part (else the closed outline
     /// of largest area).
@@ -20,6 +20,11 @@ pub struct ReadOptions {
     /// naming a known unit), coordinates are converted to this unit; where it does not,
     /// the coordinates are taken to be in it.
     pub units: Option<String>,
+    /// SVG and DXF: how far apart the ends of two pieces may be and still be joined into
+    /// one outline, a length in the part's units (those of the coordinates graspfn
+    /// reports); by default [`JOIN_DRAWING_REL`](crate::tolerance::JOIN_DRAWING_REL) of
+    /// the drawing's size.
+    pub join_tolerance: Option<f64>,
 }
 
 /// A part as read, with what the reader has to tell about it.
