@@ -39,6 +39,21 @@ enum Command {
         /// Print the plan JSON instead of a table.
         #[arg(long)]
         json: bool,
+        /// The shortest plan that works when every action's gripper angle is off by up to
+        /// ±DEG degrees, independently (and among those the most robust).
+        #[arg(long, value_name = "DEG", default_value_t = 0.0)]
+        angle_error: f64,
+        #[command(flatten)]
+        read: ReadArgs,
+    },
+    /// Plan length against gripper angle error, for squeeze and push-grasp plans: for
+    /// each length, the largest error a plan of that length tolerates.
+    Robustness {
+        /// The part file (`.json`, `.svg`, `.dxf`), or `-` for JSON on standard input.
+        part: String,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
         #[command(flatten)]
         read: ReadArgs,
     },
@@ -335,8 +350,13 @@ fn run(cli: Cli) -> ExitCode {
             part,
             push_grasp,
             json,
+            angle_error,
             read,
         } => {
+            if !(angle_error.is_finite() && (0.0..90.0).contains(&angle_error)) {
+                eprintln!("error: --angle-error must be a number of degrees in [0, 90)");
+                return ExitCode::from(2);
+            }
             let (p, a) = match load(&part, &read.options()) {
                 Ok(x) => x,
                 Err(c) => return c,
@@ -350,7 +370,7 @@ fn run(cli: Cli) -> ExitCode {
             } else {
                 PlanKind::Squeeze
             };
-            match checked.plan(kind) {
+            match checked.plan_for(kind, angle_error.to_radians()) {
                 Ok(p) => {
                     if json {
                         print_json(&json::plan_report(&p))
@@ -361,12 +381,37 @@ fn run(cli: Cli) -> ExitCode {
                 }
                 Err(graspfn::verify::Refusal::NoPlan(e)) => {
                     eprintln!("graspfn: {part}: {e}");
+                    if angle_error > 0.0 {
+                        if let Some(top) = graspfn::plan::largest_angle_error(a.transfer(kind)) {
+                            eprintln!(
+                                "graspfn: {part}: the largest gripper angle error a {} plan tolerates is ±{:.4}°",
+                                kind.name(),
+                                top.to_degrees()
+                            );
+                        }
+                    }
                     ExitCode::from(1)
                 }
                 Err(graspfn::verify::Refusal::Disagreement(d)) => {
                     eprintln!("error: {part}: {d}");
                     ExitCode::from(3)
                 }
+            }
+        }
+        Command::Robustness { part, json, read } => {
+            let (p, a) = match load(&part, &read.options()) {
+                Ok(x) => x,
+                Err(c) => return c,
+            };
+            if let Err(c) = check(&part, &p, &a) {
+                return c;
+            }
+            let r = json::robustness_report(&a);
+            if json {
+                print_json(&r)
+            } else {
+                print!("{}", table::robustness_table(&a.name, &r));
+                ExitCode::SUCCESS
             }
         }
         Command::Report {

@@ -10,7 +10,9 @@
 //!   the command line names it after its file), its extension may give the format;
 //! * `element=ID`, `layer=NAME`, `units=U`, `join_tolerance=LEN`: the command line's
 //!   `--element`, `--layer`, `--units`, `--join-tolerance`;
-//! * `/api/plan`: `push_grasp=true` (or `kind=push-grasp`) for a push-grasp plan;
+//! * `/api/plan`: `push_grasp=true` (or `kind=push-grasp`) for a push-grasp plan,
+//!   `angle_error=DEG` for the shortest plan that tolerates that gripper angle error
+//!   (`graspfn plan --angle-error`);
 //! * `/api/report`: `bundle=json` for every file of the report as JSON instead of the
 //!   HTML page, `starts=0,90,40,180` for the traces (`--starts`);
 //! * `/api/view`: `starts=…` for the animation and the traces.
@@ -190,6 +192,8 @@ pub struct Params {
     pub read: ReadOptions,
     /// `/api/plan`: push-grasp.
     pub push_grasp: bool,
+    /// `/api/plan`: the gripper angle error the plan must tolerate, degrees.
+    pub angle_error_deg: f64,
     /// `/api/report`: every file as JSON.
     pub bundle_json: bool,
     /// Initial orientations of the traces and the animation, degrees.
@@ -255,15 +259,21 @@ fn parse_params(
             ("join_tolerance" | "join-tolerance", _) => {
                 p.read.join_tolerance = match v.trim().parse::<f64>() {
                     Ok(x) if x.is_finite() && x > 0.0 => Some(x),
+                    _ => return Err(ApiError::bad(k, format!("'{v}' is not a positive length"))),
+                }
+            }
+            ("push_grasp" | "push-grasp", Route::Plan) => p.push_grasp = truthy(k, v)?,
+            ("angle_error" | "angle-error", Route::Plan) => {
+                p.angle_error_deg = match v.trim().parse::<f64>() {
+                    Ok(x) if x.is_finite() && (0.0..90.0).contains(&x) => x,
                     _ => {
                         return Err(ApiError::bad(
                             k,
-                            format!("'{v}' is not a positive length"),
+                            format!("'{v}' is not a number of degrees in [0, 90)"),
                         ))
                     }
                 }
             }
-            ("push_grasp" | "push-grasp", Route::Plan) => p.push_grasp = truthy(k, v)?,
             ("kind", Route::Plan) => {
                 p.push_grasp = match v.as_str() {
                     "squeeze" => false,
@@ -323,7 +333,9 @@ fn parse_params(
 fn known(route: Route) -> &'static str {
     match route {
         Route::Analyze => "format, name, element, layer, units, join_tolerance",
-        Route::Plan => "format, name, element, layer, units, join_tolerance, push_grasp, kind",
+        Route::Plan => {
+            "format, name, element, layer, units, join_tolerance, push_grasp, kind, angle_error"
+        }
         Route::Report => "format, name, element, layer, units, join_tolerance, bundle, starts",
         Route::View => "format, name, element, layer, units, join_tolerance, starts",
     }
@@ -670,7 +682,7 @@ async fn plan_route(
         };
         let checked = graspfn::verify::check(&a.loaded.part, &a.analysis)
             .map_err(|d| ApiError::disagreement(&d))?;
-        match checked.plan(kind) {
+        match checked.plan_for(kind, p.angle_error_deg.to_radians()) {
             Ok(plan) => Ok(json::plan_report(&plan)),
             Err(graspfn::verify::Refusal::NoPlan(e)) => Err(ApiError::no_plan(&e)),
             Err(graspfn::verify::Refusal::Disagreement(d)) => Err(ApiError::disagreement(&d)),

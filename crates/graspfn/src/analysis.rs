@@ -223,6 +223,12 @@ impl Analysis {
         plan::plan(self.transfer(kind))
     }
 
+    /// The shortest (then most robust) plan for gripper angle errors up to `±eps`
+    /// radians ([`plan::plan_for`]).
+    pub fn plan_for(&self, kind: PlanKind, eps: f64) -> Result<Plan, NoPlan> {
+        plan::plan_for(self.transfer(kind), eps)
+    }
+
     /// `d(θ)` (θ in radians).
     pub fn diameter_at(&self, theta: f64) -> f64 {
         let hull = self.local_hull.as_ref().unwrap_or(&self.hull);

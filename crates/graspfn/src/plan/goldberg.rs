@@ -80,6 +80,9 @@ pub struct Plan {
     pub period: f64,
     /// The largest error of every action under which the plan still works, radians.
     pub margin: f64,
+    /// The gripper angle error the plan was made for ([`plan_for`]), radians: its margin
+    /// is at least this.
+    pub angle_error: f64,
     /// Whether every initial orientation, propagated as intervals through the transfer
     /// function the plan was made from, ends at the final angle.
     pub propagated: bool,
@@ -93,6 +96,37 @@ pub struct Plan {
 
 /// The optimal plan for a transfer function.
 pub fn plan(f: &Transfer) -> Result<Plan, NoPlan> {
+    plan_for(f, 0.0)
+}
+
+/// The shortest plan that orients the part when every action's gripper angle is off by
+/// up to `±eps` (radians), independently, and among the shortest the most robust.
+///
+/// **The error model** is the conventions': an error in action `k` turns the part's world
+/// orientation after it, so the orientation that action `k + 1` meets moves by the
+/// difference of two errors, anywhere in `[−2ε, 2ε]`. An image of width `w` therefore
+/// lands, over all errors, in an interval of width `w + 4ε`.
+///
+/// **Construction.** Goldberg's backward chain ([`plan`]) with the next interval the
+/// widest whose image is narrower than the last by more than `4ε`; then, among the
+/// chains of that length, the one of the largest such room (a bisection on it), the
+/// actions set forwards so that each image lies centred in the next interval.
+///
+/// **Why it is shortest.** Let a plan of `N` actions be correct under every error
+/// pattern, and `Rᵢ` the set of orientations action `N − i + 1` may meet, over all starts
+/// and patterns (so `R_N` is the whole circle). `R₁` must lie in one step's preimage,
+/// so `|R₁| ≤ |Θ₁|`. If `|Rᵢ| ≤ |Θᵢ|`, then `Rᵢ₊₁`'s image has width at most `|Rᵢ| − 4ε`
+/// (the turn errors spread it by `4ε` inside `Rᵢ`), so `Rᵢ₊₁` is an interval whose image is
+/// narrower than `|Θᵢ| − 4ε`, and `|Rᵢ₊₁| ≤ |Θᵢ₊₁|` since `Θᵢ₊₁` is the widest such (image
+/// widths only grow with the interval). The circle fits in `Θ_N` at the first stage where
+/// its image (`T` minus the largest jump) is narrow enough, which Goldberg's chain reaches
+/// first: no correct plan is shorter. The spread `4ε` is exact where the images are steps
+/// (the rest angle does not move with the input); on a ramp the real spread is smaller,
+/// so there the bound is safe, and the plan may be longer than the shortest possible.
+///
+/// Every plan is checked by propagation with each stage's input widened by `±2ε`
+/// ([`crate::plan::propagate`]); its margin must be at least `eps`, else no plan.
+pub fn plan_for(f: &Transfer, eps: f64) -> Result<Plan, NoPlan> {
     let kind = match f.kind {
         TransferKind::Squeeze => PlanKind::Squeeze,
         TransferKind::PushGrasp => PlanKind::PushGrasp,
@@ -121,13 +155,26 @@ pub fn plan(f: &Transfer) -> Result<Plan, NoPlan> {
     let cut = largest_jump(&bps[..k]);
     let whole_image = t - (cut.right - cut.left);
     let chain = |slack: f64| chain(&bps, k, t, &step, whole_image, slack);
-    let (mut intervals, ramps) = chain(STRICT)?;
-    if ramps {
+    let need = 4.0 * eps + STRICT;
+    let (mut intervals, ramps) = chain(need).map_err(|e| {
+        if eps > 0.0 {
+            NoPlan {
+                reason: format!(
+                    "no plan tolerates gripper angle errors of ±{:.4}° ({})",
+                    eps.to_degrees(),
+                    e.reason
+                ),
+            }
+        } else {
+            e
+        }
+    })?;
+    if ramps || eps > 0.0 {
         // An interval that ends inside a ramp has an image exactly as wide as the slack
         // allows, so the plan above has no margin at that stage. The largest slack that
         // keeps the plan as short spreads the room over every stage.
         let n = intervals.len();
-        let (mut lo, mut hi) = (STRICT, t);
+        let (mut lo, mut hi) = (need, t);
         for _ in 0..40 {
             let mid = 0.5 * (lo + hi);
             match chain(mid) {
@@ -180,7 +227,18 @@ pub fn plan(f: &Transfer) -> Result<Plan, NoPlan> {
     // Under a symmetry that holds to `symmetry_error`, the other windows of the circle
     // see the stages' intervals moved by as much: the margin loses it.
     let margin = (margin(f, &actions) - f.symmetry_error).max(0.0);
+    if margin < eps {
+        return Err(NoPlan {
+            reason: format!(
+                "the shortest plan for gripper angle errors of ±{:.4}° tolerates only ±{:.4}° \
+                 when checked",
+                eps.to_degrees(),
+                margin.to_degrees()
+            ),
+        });
+    }
     Ok(Plan {
+        angle_error: eps,
         kind,
         final_angle,
         actions,
@@ -311,4 +369,29 @@ fn widest_under(bps: &[Breakpoint], k: usize, limit: f64, cap: f64) -> Option<((
         }
     }
     best.map(|(iv, _, in_ramp)| (iv, in_ramp))
+}
+
+/// The largest gripper angle error (radians) for which a plan exists, to `1e-9` rad by
+/// bisection ([`plan_for`] succeeds for every smaller error, since a plan tolerant of an
+/// error tolerates any smaller one); `None` if there is no plan even without errors.
+///
+/// A plan of one action tolerates any error; as for its margin, that is reported as
+/// 180° (π).
+pub fn largest_angle_error(f: &Transfer) -> Option<f64> {
+    if plan_for(f, 0.0).ok()?.actions.len() == 1 {
+        return Some(std::f64::consts::PI);
+    }
+    let (mut lo, mut hi) = (0.0, 0.25 * f.symmetry);
+    if plan_for(f, hi).is_ok() {
+        return Some(hi);
+    }
+    while hi - lo > 1e-9 {
+        let mid = 0.5 * (lo + hi);
+        if plan_for(f, mid).is_ok() {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some(lo)
 }

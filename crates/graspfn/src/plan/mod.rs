@@ -10,8 +10,10 @@
 //! |---|---|
 //! | [`goldberg`] | the planner, backwards from the widest step |
 //! | [`propagate`] | every orientation propagated through the transfer function, and the margin |
+//! | [`robustness`] | plan length against gripper angle error |
 
 pub mod goldberg;
 pub mod propagate;
+pub mod robustness;
 
-pub use goldberg::{plan, Plan, PlanKind, Stage, STRICT};
+pub use goldberg::{largest_angle_error, plan, plan_for, Plan, PlanKind, Stage, STRICT};

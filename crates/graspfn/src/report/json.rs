@@ -123,10 +123,23 @@ pub struct PlanReport {
     pub symmetry_deg: f64,
     /// Per-action error the plan tolerates.
     pub margin_deg: f64,
+    /// The tolerance class the plan was made and checked for.
+    pub certified_for: CertifiedFor,
+    /// How much more angle error than its class the plan tolerates: `margin_deg` minus
+    /// the class's `angle_error_deg`.
+    pub margin_beyond_deg: f64,
     /// Checked by propagating every orientation.
     pub verified: bool,
     /// The stages, for those who want to see why.
     pub stages: Vec<StageReport>,
+}
+
+/// A tolerance class (issue 13): every action's gripper angle off by up to
+/// `±angle_error_deg`, independently.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct CertifiedFor {
+    /// The largest gripper angle error, degrees.
+    pub angle_error_deg: f64,
 }
 
 /// One stage of a plan.
@@ -251,6 +264,10 @@ pub fn plan_report(p: &Plan) -> PlanReport {
         final_deg: deg(p.final_angle),
         symmetry_deg: symmetry_deg(p.period, p.symmetry),
         margin_deg: deg(p.margin),
+        certified_for: CertifiedFor {
+            angle_error_deg: deg(p.angle_error),
+        },
+        margin_beyond_deg: deg(p.margin - p.angle_error),
         verified: p.verified,
         stages: p
             .stages
@@ -263,5 +280,43 @@ pub fn plan_report(p: &Plan) -> PlanReport {
                 output_deg: [deg(s.output.0), deg(s.output.1)],
             })
             .collect(),
+    }
+}
+
+/// One row of `graspfn robustness --json`.
+#[derive(Clone, Debug, Serialize)]
+pub struct RobustnessRow {
+    /// Actions.
+    pub length: usize,
+    /// The largest gripper angle error a plan of this length (or shorter) tolerates.
+    pub up_to_angle_error_deg: f64,
+}
+
+/// `graspfn robustness --json`: plan length against gripper angle error, per kind.
+#[derive(Clone, Debug, Serialize)]
+pub struct RobustnessReport {
+    /// The part's name.
+    pub name: String,
+    /// Squeeze plans, shortest first (empty: no plan).
+    pub squeeze: Vec<RobustnessRow>,
+    /// Push-grasp plans.
+    pub push_grasp: Vec<RobustnessRow>,
+}
+
+/// The robustness report of an analysis ([`crate::plan::robustness`]).
+pub fn robustness_report(a: &Analysis) -> RobustnessReport {
+    let rows = |kind| {
+        crate::plan::robustness::robustness(a.transfer(kind))
+            .into_iter()
+            .map(|r| RobustnessRow {
+                length: r.length,
+                up_to_angle_error_deg: deg(r.up_to),
+            })
+            .collect()
+    };
+    RobustnessReport {
+        name: a.name.clone(),
+        squeeze: rows(crate::plan::PlanKind::Squeeze),
+        push_grasp: rows(crate::plan::PlanKind::PushGrasp),
     }
 }

@@ -162,6 +162,14 @@ pub fn plan_table(name: &str, p: &Plan) -> String {
         deg(p.final_angle)
     );
     let _ = writeln!(s, "  margin: ±{:.2}° per action", deg(p.margin));
+    if p.angle_error > 0.0 {
+        let _ = writeln!(
+            s,
+            "  made for gripper angle errors up to ±{:.2}° ({:.2}° beyond them)",
+            deg(p.angle_error),
+            deg(p.margin - p.angle_error)
+        );
+    }
     let _ = writeln!(
         s,
         "  verified: {}",
@@ -171,5 +179,37 @@ pub fn plan_table(name: &str, p: &Plan) -> String {
             "NO"
         }
     );
+    s
+}
+
+/// `graspfn robustness`: plan length against gripper angle error.
+pub fn robustness_table(name: &str, r: &crate::report::json::RobustnessReport) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "Robustness of {name}: plan length against gripper angle error"
+    );
+    for (kind, rows) in [("squeeze", &r.squeeze), ("push-grasp", &r.push_grasp)] {
+        if rows.is_empty() {
+            let _ = writeln!(s, "  {kind}: no plan");
+            continue;
+        }
+        let _ = writeln!(s, "  {kind}:");
+        if rows.len() == 1 && rows[0].length == 1 {
+            let _ = writeln!(s, "      1 action   for any error");
+            continue;
+        }
+        for row in rows.iter() {
+            let _ = writeln!(
+                s,
+                "    {:>3} {:<8} for errors up to ±{:.4}°",
+                row.length,
+                if row.length == 1 { "action" } else { "actions" },
+                row.up_to_angle_error_deg
+            );
+        }
+        let last = rows[rows.len() - 1].up_to_angle_error_deg;
+        let _ = writeln!(s, "    no plan beyond ±{last:.4}°");
+    }
     s
 }

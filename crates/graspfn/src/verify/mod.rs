@@ -93,7 +93,14 @@ impl Checked<'_> {
     /// The optimal plan, simulated on the part: `verified` when both its own
     /// propagation and the simulation pass; a disagreement refuses it.
     pub fn plan(&self, kind: PlanKind) -> Result<Plan, Refusal> {
-        let mut plan = self.analysis.plan(kind)?;
+        self.plan_for(kind, 0.0)
+    }
+
+    /// The plan for gripper angle errors up to `±eps` radians
+    /// ([`Analysis::plan_for`]), simulated on the part with action errors up to its margin
+    /// (at least `eps`), as [`Checked::plan`].
+    pub fn plan_for(&self, kind: PlanKind, eps: f64) -> Result<Plan, Refusal> {
+        let mut plan = self.analysis.plan_for(kind, eps)?;
         check_plan(self.analysis, &plan)?;
         plan.verified = plan.propagated;
         Ok(plan)
