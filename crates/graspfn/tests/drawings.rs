@@ -708,10 +708,7 @@ fn svg_subpaths_groups_and_what_is_not_drawn() {
         &ReadOptions::default(),
     )
     .unwrap_err();
-    assert!(
-        e.to_string().starts_with("g at line 1: the transform"),
-        "{e}"
-    );
+    assert!(e.to_string().starts_with("g at 1:41: the transform"), "{e}");
     let e = svg(
         r#"<svg xmlns="http://www.w3.org/2000/svg"><svg id="inner"/></svg>"#,
         &ReadOptions::default(),

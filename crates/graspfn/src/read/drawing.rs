@@ -251,6 +251,20 @@ enum Where {
     Crossing,
 }
 
+impl Outline {
+    /// The area of its sampled polygon (for choosing outlines, never the part's).
+    pub fn sampled_area(&self) -> f64 {
+        self.area
+    }
+
+    /// Whether `other` crosses this outline, some of its points inside and some outside
+    /// (an SVG reader chosen `--element` does not take another element's outline that
+    /// does so as a hole).
+    pub fn is_crossed_by(&self, other: &Outline) -> bool {
+        self.locate(other) == Where::Crossing
+    }
+}
+
 /// The part chosen in a drawing: its outline, its holes, and warnings.
 #[derive(Clone, Debug)]
 pub struct Assembly {
@@ -295,6 +309,61 @@ pub fn closes_at(curves: &[Curve], s: Point, e: Point) -> bool {
     let pts: Vec<Point> = curves.iter().flat_map(|c| c.arc.sample(4)).collect();
     let (lo, hi) = bounding_box(pts);
     (s - e).hypot() <= crate::tolerance::JOIN_REL * (hi - lo).hypot()
+}
+
+/// The join tolerance of a drawing: how far apart the ends of two pieces may lie and
+/// still be joined into one outline. CAD exports close their loops only to the precision
+/// they write (`1e-7` to `1e-4` of a unit), so the default is
+/// [`JOIN_DRAWING_REL`](crate::tolerance::JOIN_DRAWING_REL) of the drawing's size;
+/// `--join-tolerance` sets it, as a length in the part's units (those after `--units`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JoinTolerance {
+    /// The tolerance, in the drawing's coordinates.
+    pub tol: f64,
+    /// The rounding of the drawing's coordinates,
+    /// [`JOIN_REL`](crate::tolerance::JOIN_REL) of its size: a gap no wider is no gap.
+    pub rounding: f64,
+    /// The drawing's size (the diagonal of its bounding box), in its coordinates.
+    pub size: f64,
+    /// The part's units per unit of the drawing (the conversion `--units` makes).
+    pub scale: f64,
+    /// Whether `--join-tolerance` gave it.
+    pub given: bool,
+}
+
+impl JoinTolerance {
+    /// The tolerance for a drawing of the given size whose unit is `source_mm`
+    /// millimetres long (where it says).
+    pub fn new(
+        opts: &ReadOptions,
+        size: f64,
+        source_mm: Option<f64>,
+    ) -> Result<JoinTolerance, PartError> {
+        let scale = units::part_per_file(source_mm, opts);
+        let rounding = crate::tolerance::JOIN_REL * size;
+        let tol = units::join_tolerance(size, source_mm, opts)?;
+        Ok(JoinTolerance {
+            tol: tol.max(rounding),
+            rounding,
+            size,
+            scale,
+            given: opts.join_tolerance.is_some(),
+        })
+    }
+
+    /// A length of the drawing in the part's units, for messages (`1.414e-4`).
+    pub fn show(&self, d: f64) -> String {
+        format!("{:.3e}", d * self.scale)
+    }
+
+    /// A `--join-tolerance` (in the part's units) that joins ends `d` apart: `d` rounded
+    /// up to two significant digits.
+    pub fn suggest(&self, d: f64) -> String {
+        let x = d * self.scale;
+        let e = x.log10().floor() - 1.0;
+        let step = 10f64.powf(e);
+        format!("{:.1e}", (x / step).floor() * step + step)
+    }
 }
 
 /// Chooses the part among closed outlines: the one of largest area among `candidates`

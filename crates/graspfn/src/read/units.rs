@@ -110,6 +110,34 @@ pub fn apply_to_input(
     }
 }
 
+/// How many of the part's units one unit of the file is: the factor by which
+/// [`apply_to_input`] scales the coordinates (1 where it leaves them as they are).
+pub fn part_per_file(source_mm: Option<f64>, opts: &ReadOptions) -> f64 {
+    match (source_mm, opts.units.as_deref().and_then(lookup)) {
+        (Some(src), Some((_, mm))) => src / mm,
+        _ => 1.0,
+    }
+}
+
+/// The join tolerance in the file's own units: `--join-tolerance`, a length in the
+/// part's units (those graspfn reports, after `--units`), converted back; else
+/// [`JOIN_DRAWING_REL`](crate::tolerance::JOIN_DRAWING_REL) of `size`, the drawing's
+/// size in the file's units. A tolerance that is not a positive length is refused.
+pub fn join_tolerance(
+    size: f64,
+    source_mm: Option<f64>,
+    opts: &ReadOptions,
+) -> Result<f64, PartError> {
+    match opts.join_tolerance {
+        None => Ok(crate::tolerance::JOIN_DRAWING_REL * size),
+        Some(t) if t.is_finite() && t > 0.0 => Ok(t / part_per_file(source_mm, opts)),
+        Some(t) => Err(PartError::new(
+            "--join-tolerance",
+            format!("{t} is not a positive length"),
+        )),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -120,5 +148,28 @@ mod tests {
         assert_eq!(lookup("inches"), Some(("in", 25.4)));
         assert_eq!(mm_per_unit("px"), Some(25.4 / 96.0));
         assert_eq!(lookup("furlong"), None);
+    }
+
+    #[test]
+    fn the_join_tolerance_is_given_in_the_parts_units() {
+        let opts = |units: Option<&str>, t: Option<f64>| ReadOptions {
+            units: units.map(str::to_string),
+            join_tolerance: t,
+            ..ReadOptions::default()
+        };
+        // A file unit of 10 mm read in cm: 1 file unit is 1 cm, so 0.5 cm is 0.5 units.
+        assert_eq!(part_per_file(Some(10.0), &opts(Some("cm"), None)), 1.0);
+        assert_eq!(
+            join_tolerance(1.0, Some(10.0), &opts(Some("mm"), Some(0.5))),
+            Ok(0.05)
+        );
+        // Without --units the part's units are the file's.
+        assert_eq!(
+            join_tolerance(1.0, Some(10.0), &opts(None, Some(0.5))),
+            Ok(0.5)
+        );
+        assert_eq!(join_tolerance(3.0, None, &opts(None, None)), Ok(3e-6));
+        assert!(join_tolerance(1.0, None, &opts(None, Some(-1.0))).is_err());
+        assert!(join_tolerance(1.0, None, &opts(None, Some(f64::NAN))).is_err());
     }
 }

@@ -3,16 +3,22 @@
 //! handed to the choice of the part.
 
 use crate::error::PartError;
+use crate::geom::bounding_box;
 use crate::part::ARC_LIMIT;
 use crate::read::drawing::{self, is_degenerate, transform_arc, Curve, Outline};
 use crate::read::input::{Loaded, ReadOptions};
-use crate::read::svg::attribute::{absolute_mm, name_of, one_line, short, unit_name};
+use crate::read::svg::attribute::{name_of, one_line, short};
+use crate::read::svg::close::{Closures, Drawn};
+use crate::read::svg::css::StyleSheet;
+use crate::read::svg::length::{Length, Unit};
 use crate::read::svg::path::{Local, Sub};
 use crate::read::svg::shape::shape;
+use crate::read::svg::style::{self, Fill};
+use crate::read::units;
 use kurbo::Affine;
 use roxmltree::{Document, Node, NodeId, ParsingOptions};
 use std::str::FromStr;
-use svgtypes::{Length, Transform, ViewBox};
+use svgtypes::{Transform, ViewBox};
 
 const SVG_NS: &str = "http://www.w3.org/2000/svg";
 
@@ -40,13 +46,15 @@ const NOT_DRAWN: &[&str] = &[
     "image",
 ];
 
+/// Relative difference under which the width and the height scale the viewBox alike:
+/// programs write the three to six or so digits, so `width="210mm"` over a viewBox
+/// `210.0000006` wide is the same scale written twice, not two scales.
+const SAME_SCALE_REL: f64 = 1e-6;
+
 /// What the walk found.
 struct Found {
-    outlines: Vec<drawing::Outline>,
-    /// For each outline, the element it came from.
-    sources: Vec<NodeId>,
-    /// Open subpaths: name and the gap between their ends.
-    open: Vec<String>,
+    /// Every drawn subpath with a piece, and the element it came from.
+    drawn: Vec<(Drawn, NodeId)>,
     warnings: Vec<String>,
     count: usize,
 }
@@ -93,15 +101,46 @@ pub fn parse(bytes: &[u8], default_name: &str, opts: &ReadOptions) -> Result<Loa
     let mut warnings = view.warnings.clone();
 
     let flip = Affine::new([1.0, 0.0, 0.0, -1.0, 0.0, view.bottom]);
+    let sheet = StyleSheet::of(&doc);
+    if !sheet.unsupported.is_empty() {
+        let names: Vec<&str> = sheet.unsupported.iter().map(String::as_str).collect();
+        warnings.push(format!(
+            "style sheet rules not read (only selectors of types, classes and ids are): {}; fill, stroke and display are taken without them",
+            drawing::list_at_most(&names, 5, ", ")
+        ));
+    }
     let mut found = Found {
-        outlines: vec![],
-        sources: vec![],
-        open: vec![],
+        drawn: vec![],
         warnings: vec![],
         count: 0,
     };
-    walk(&doc, root, flip, &mut found)?;
+    walk(&doc, root, flip, &sheet, &mut found)?;
     warnings.append(&mut found.warnings);
+
+    // The drawing's size, and the join tolerance relative to it.
+    let (lo, hi) = bounding_box(
+        found
+            .drawn
+            .iter()
+            .flat_map(|(d, _)| d.curves.iter().flat_map(|c| c.arc.sample(4))),
+    );
+    let size = if found.drawn.is_empty() {
+        0.0
+    } else {
+        (hi - lo).hypot()
+    };
+    let joining = drawing::JoinTolerance::new(opts, size, view.mm_per_user)?;
+    let mut closures = Closures::default();
+    let mut outlines = Vec::new();
+    let mut sources = Vec::new();
+    for (d, node) in found.drawn {
+        let name = d.name.clone();
+        if let Some(curves) = closures.close(d, &joining) {
+            outlines.push(Outline::new(name, curves));
+            sources.push(node);
+        }
+    }
+    warnings.extend(closures.warnings(&joining, !outlines.is_empty()));
 
     let candidates: Option<Vec<usize>> = match &opts.element {
         None => None,
@@ -115,9 +154,9 @@ pub fn parse(bytes: &[u8], default_name: &str, opts: &ReadOptions) -> Result<Loa
                     format!("the drawing has no element with id '{id}'"),
                 ));
             };
-            let c: Vec<usize> = (0..found.outlines.len())
+            let c: Vec<usize> = (0..outlines.len())
                 .filter(|&i| {
-                    doc.get_node(found.sources[i])
+                    doc.get_node(sources[i])
                         .is_some_and(|n| n.ancestors().any(|a| a.id() == target.id()))
                 })
                 .collect();
@@ -130,10 +169,10 @@ pub fn parse(bytes: &[u8], default_name: &str, opts: &ReadOptions) -> Result<Loa
             Some(c)
         }
     };
-    let open: Vec<&str> = found.open.iter().map(String::as_str).collect();
-    if found.outlines.is_empty() {
+    if outlines.is_empty() {
+        let open: Vec<&str> = closures.open.iter().map(String::as_str).collect();
         let mut msg = "the drawing has no closed outline".to_string();
-        if !found.open.is_empty() {
+        if !open.is_empty() {
             msg.push_str(&format!(
                 " (open, so not an outline: {})",
                 drawing::list_at_most(&open, 5, "; ")
@@ -141,13 +180,15 @@ pub fn parse(bytes: &[u8], default_name: &str, opts: &ReadOptions) -> Result<Loa
         }
         return Err(PartError::new("", msg));
     }
-    if !found.open.is_empty() {
-        warnings.push(format!(
-            "open subpaths and lines bound nothing, so are not read: {}",
-            drawing::list_at_most(&open, 5, "; ")
-        ));
-    }
-    let asm = drawing::assemble(found.outlines, candidates.as_deref(), "--element ID")?;
+    let (outlines, sources, candidates) =
+        without_crossing(outlines, sources, candidates, &mut warnings);
+    let element_of: Vec<(String, NodeId)> = outlines
+        .iter()
+        .zip(&sources)
+        .map(|(o, &n)| (o.name.clone(), n))
+        .collect();
+    let asm = drawing::assemble(outlines, candidates.as_deref(), "--element ID")?;
+    let hint = element_hint(&doc, &asm, &element_of, opts);
     let name = root
         .children()
         .find(|n| n.has_tag_name((SVG_NS, "title")) || n.has_tag_name("title"))
@@ -167,6 +208,122 @@ pub fn parse(bytes: &[u8], default_name: &str, opts: &ReadOptions) -> Result<Loa
         warnings,
         opts,
     )
+    .map_err(|mut e| {
+        if e.message.starts_with("the hole meets") {
+            if let Some(h) = hint {
+                e.message.push_str(&h);
+            }
+        }
+        e
+    })
+}
+
+/// With `--element`, the outlines of other elements that cross the chosen outline (the
+/// largest of the element's) are not holes of it, which lie inside: a guide circle of a
+/// text path across a gear's teeth, say. They are set aside with a warning; without
+/// `--element` they stay, for validation to say where they meet (and [`element_hint`]
+/// to suggest `--element`).
+fn without_crossing(
+    outlines: Vec<Outline>,
+    sources: Vec<NodeId>,
+    candidates: Option<Vec<usize>>,
+    warnings: &mut Vec<String>,
+) -> (Vec<Outline>, Vec<NodeId>, Option<Vec<usize>>) {
+    let Some(c) = candidates else {
+        return (outlines, sources, None);
+    };
+    let main = c
+        .iter()
+        .copied()
+        .max_by(|&a, &b| {
+            outlines[a]
+                .sampled_area()
+                .total_cmp(&outlines[b].sampled_area())
+        })
+        .expect("candidates are not empty");
+    let crossing: Vec<usize> = (0..outlines.len())
+        .filter(|i| !c.contains(i) && outlines[main].is_crossed_by(&outlines[*i]))
+        .collect();
+    if crossing.is_empty() {
+        return (outlines, sources, Some(c));
+    }
+    let names: Vec<&str> = crossing
+        .iter()
+        .map(|&i| outlines[i].name.as_str())
+        .collect();
+    warnings.push(format!(
+        "{} cross{} {}, the outline chosen with --element, so {} not a hole of it: not read",
+        drawing::list_at_most(&names, 5, ", "),
+        if names.len() == 1 { "es" } else { "" },
+        outlines[main].name,
+        if names.len() == 1 { "is" } else { "are" },
+    ));
+    let mut kept = (Vec::new(), Vec::new(), Vec::new());
+    for (i, (o, n)) in outlines.into_iter().zip(sources).enumerate() {
+        if crossing.contains(&i) {
+            continue;
+        }
+        if c.contains(&i) {
+            kept.2.push(kept.0.len());
+        }
+        kept.0.push(o);
+        kept.1.push(n);
+    }
+    (kept.0, kept.1, Some(kept.2))
+}
+
+/// What to say when a hole of the part meets its outline or another hole, and the
+/// hole is another element's: perhaps it is not a hole at all but a guide (a text
+/// path's circle, a construction line made closed), and `--element` chooses the part.
+fn element_hint(
+    doc: &Document,
+    asm: &drawing::Assembly,
+    element_of: &[(String, NodeId)],
+    opts: &ReadOptions,
+) -> Option<String> {
+    let node = |name: &str| {
+        element_of
+            .iter()
+            .find(|(n, _)| n == name)
+            .and_then(|&(_, id)| doc.get_node(id))
+    };
+    let main = node(&asm.outline.name)?;
+    let mut involved = vec![main];
+    for n in asm.holes.iter().filter_map(|h| node(&h.name)) {
+        if !involved.iter().any(|m| m.id() == n.id()) {
+            involved.push(n);
+        }
+    }
+    if involved.len() < 2 {
+        return None;
+    }
+    let names: Vec<String> = involved.iter().map(|&n| name_of(doc, n)).collect();
+    let names: Vec<&str> = names.iter().map(String::as_str).collect();
+    // The ids by which the part could be chosen: each element's, or its group's.
+    let mut ids: Vec<&str> = Vec::new();
+    for n in &involved {
+        let id = n
+            .ancestors()
+            .filter(|a| a.is_element() && a.parent_element().is_some())
+            .find_map(|a| a.attribute("id").filter(|id| !id.is_empty()));
+        if let Some(id) = id.filter(|id| opts.element.as_deref() != Some(*id)) {
+            if !ids.contains(&id) {
+                ids.push(id);
+            }
+        }
+    }
+    let whose = drawing::list_at_most(&names, 4, ", ");
+    let how = "which sets aside the other elements' outlines that cross it";
+    Some(if ids.is_empty() {
+        format!(
+            " (if one of {whose} is a guide, not part of the part, give the part's element an id and choose it with --element ID, {how})"
+        )
+    } else {
+        format!(
+            " (if one of {whose} is a guide, not part of the part, choose the part with --element ID, {how}: {})",
+            ids.join(", ")
+        )
+    })
 }
 
 /// The root element's view: where the bottom edge is, and how long a user unit is.
@@ -193,19 +350,21 @@ impl View {
                 return Err(PartError::new(&place, "the viewBox is not finite"));
             }
         }
-        let size = |key: &str| -> Result<Option<Length>, PartError> {
+        // A root width or height relative to the viewport (`100%`) gives no size.
+        let size = |key: &str| -> Result<Option<(f64, Unit)>, PartError> {
             match root.attribute(key) {
                 None => Ok(None),
                 Some(s) => {
-                    let l = Length::from_str(s.trim()).map_err(|e| {
-                        PartError::new(&place, format!("bad {key} '{}': {e}", short(s)))
+                    let l = Length::from_str(s).map_err(|e| {
+                        PartError::new(&place, format!("bad {key} '{}': {}", short(s), e.0))
                     })?;
-                    Ok(Some(l).filter(|l| l.number.is_finite() && l.number > 0.0))
+                    Ok(Some((l.number, l.unit))
+                        .filter(|(x, u)| x.is_finite() && *x > 0.0 && u.mm().is_some()))
                 }
             }
         };
         let (w, h) = (size("width")?, size("height")?);
-        let abs = |l: &Length| absolute_mm(l.unit).map(|mm| (l.number * mm, l.unit));
+        let abs = |&(x, u): &(f64, Unit)| u.mm().map(|mm| (x * mm, u));
         let mut warnings = vec![];
         // mm per user unit, from the width (or the height), and the width's own unit.
         let phys = match vb {
@@ -213,7 +372,7 @@ impl View {
                 let sx = w.as_ref().and_then(abs).map(|(mm, u)| (mm / v.w, u));
                 let sy = h.as_ref().and_then(abs).map(|(mm, u)| (mm / v.h, u));
                 if let (Some((x, _)), Some((y, _))) = (sx, sy) {
-                    if (x - y).abs() > 1e-9 * x.max(y) {
+                    if (x - y).abs() > SAME_SCALE_REL * x.max(y) {
                         warnings.push(format!(
                             "the width and height scale the viewBox differently ({} and {} mm per user unit): lengths use the width's",
                             x, y
@@ -230,15 +389,12 @@ impl View {
         };
         let bottom = match (vb, &h) {
             (Some(v), _) => v.y + v.h,
-            (None, Some(l)) => match absolute_mm(l.unit) {
-                Some(mm) => l.number * mm * 96.0 / 25.4,
-                None => 0.0,
-            },
+            (None, Some((x, u))) => x * u.px().unwrap_or(0.0),
             (None, None) => 0.0,
         };
         let (mut units_name, mut unit_warning) = (None, None);
-        if let Some((mm, u)) = phys {
-            let (name, unit_mm) = unit_name(u);
+        if let Some((mm, Unit::Absolute(name))) = phys {
+            let unit_mm = units::mm_per_unit(name).unwrap_or(1.0);
             let factor = mm / unit_mm;
             if (factor - 1.0).abs() <= 1e-9 {
                 units_name = Some(name.to_string());
@@ -260,20 +416,6 @@ impl View {
 
 fn is_svg(n: &Node) -> bool {
     n.is_element() && matches!(n.tag_name().namespace(), None | Some(SVG_NS))
-}
-
-pub fn hidden(n: &Node) -> bool {
-    if n.attribute("display").map(str::trim) == Some("none") {
-        return true;
-    }
-    n.attribute("style").is_some_and(|s| {
-        s.split(';').any(|decl| {
-            let mut kv = decl.splitn(2, ':');
-            let k = kv.next().unwrap_or("").trim();
-            let v = kv.next().unwrap_or("").trim();
-            k == "display" && v.trim_end_matches("!important").trim() == "none"
-        })
-    })
 }
 
 fn transform_of(doc: &Document, n: Node) -> Result<Affine, PartError> {
@@ -301,10 +443,22 @@ fn transform_of(doc: &Document, n: Node) -> Result<Affine, PartError> {
 }
 
 /// Walks the drawn elements with their transforms, depth first, without recursion.
-fn walk(doc: &Document, root: Node, flip: Affine, found: &mut Found) -> Result<(), PartError> {
-    let mut stack: Vec<(Node, Affine, usize)> = vec![(root, flip * transform_of(doc, root)?, 0)];
+fn walk(
+    doc: &Document,
+    root: Node,
+    flip: Affine,
+    sheet: &StyleSheet,
+    found: &mut Found,
+) -> Result<(), PartError> {
+    let root_paint = (
+        style::paint(sheet, root, "fill", Fill::Paint),
+        style::paint(sheet, root, "stroke", Fill::None),
+    );
+    let mut stack: Vec<(Node, Affine, usize, (Fill, Fill))> =
+        vec![(root, flip * transform_of(doc, root)?, 0, root_paint)];
     let mut skipped_use = Vec::new();
-    while let Some((node, ctm, depth)) = stack.pop() {
+    let mut invisible = Vec::new();
+    while let Some((node, ctm, depth, (fill, stroke))) = stack.pop() {
         if depth > DEPTH_LIMIT {
             return Err(PartError::new(
                 name_of(doc, node),
@@ -315,13 +469,15 @@ fn walk(doc: &Document, root: Node, flip: Affine, found: &mut Found) -> Result<(
         children.reverse();
         for c in children {
             let tag = c.tag_name().name();
-            if NOT_DRAWN.contains(&tag) || hidden(&c) {
+            if NOT_DRAWN.contains(&tag) || style::hidden(sheet, c) {
                 continue;
             }
+            let fill = style::paint(sheet, c, "fill", fill);
+            let stroke = style::paint(sheet, c, "stroke", stroke);
             match tag {
                 "g" | "a" | "switch" => {
                     let m = ctm * transform_of(doc, c)?;
-                    stack.push((c, m, depth + 1));
+                    stack.push((c, m, depth + 1, (fill, stroke)));
                 }
                 "svg" => {
                     return Err(PartError::new(
@@ -330,14 +486,26 @@ fn walk(doc: &Document, root: Node, flip: Affine, found: &mut Found) -> Result<(
                     ))
                 }
                 "use" => skipped_use.push(name_of(doc, c)),
+                "path" | "rect" | "circle" | "ellipse" | "polygon" | "polyline" | "line"
+                    if fill == Fill::None && stroke == Fill::None =>
+                {
+                    invisible.push(name_of(doc, c));
+                }
                 "path" | "rect" | "circle" | "ellipse" | "polygon" | "polyline" | "line" => {
                     let m = ctm * transform_of(doc, c)?;
                     let subs = shape(doc, c, &mut found.warnings)?;
-                    add_subpaths(doc, c, subs, m, found)?;
+                    add_subpaths(doc, c, subs, m, fill == Fill::Paint, found)?;
                 }
                 _ => {}
             }
         }
+    }
+    if !invisible.is_empty() {
+        let names: Vec<&str> = invisible.iter().map(String::as_str).collect();
+        found.warnings.push(format!(
+            "neither filled nor stroked, so not drawn and not read: {}",
+            drawing::list_at_most(&names, 5, ", ")
+        ));
     }
     if !skipped_use.is_empty() {
         found.warnings.push(format!(
@@ -348,13 +516,14 @@ fn walk(doc: &Document, root: Node, flip: Affine, found: &mut Found) -> Result<(
     Ok(())
 }
 
-/// The subpaths of a shape, transformed into the part's frame and sorted into closed
-/// outlines and open subpaths.
+/// The subpaths of a shape, transformed into the part's frame, pieces that are single
+/// points dropped.
 fn add_subpaths(
     doc: &Document,
     node: Node,
     subs: Vec<Sub>,
     m: Affine,
+    filled: bool,
     found: &mut Found,
 ) -> Result<(), PartError> {
     let name = name_of(doc, node);
@@ -392,18 +561,16 @@ fn add_subpaths(
         if curves.is_empty() {
             continue;
         }
-        let closed = sub.closed || drawing::closes_at(&curves, m * sub.start, m * sub.end);
-        if closed {
-            found.outlines.push(Outline::new(sub_name, curves));
-            found.sources.push(node.id());
-        } else {
-            let gap = (m * sub.start - m * sub.end).hypot();
-            found.open.push(if node.tag_name().name() == "line" {
-                format!("{sub_name} (a line)")
-            } else {
-                format!("{sub_name}, whose ends are {gap:.6e} apart")
-            });
-        }
+        found.drawn.push((
+            Drawn {
+                name: sub_name,
+                curves,
+                closed: sub.closed,
+                filled,
+                line: node.tag_name().name() == "line",
+            },
+            node.id(),
+        ));
     }
     Ok(())
 }

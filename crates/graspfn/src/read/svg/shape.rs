@@ -3,7 +3,8 @@
 
 use crate::error::PartError;
 use crate::geom::Point;
-use crate::read::svg::attribute::{length, name_of};
+use crate::read::svg::attribute::name_of;
+use crate::read::svg::length::length;
 use crate::read::svg::path::path;
 use crate::read::svg::path::{ellipse_piece, seg, Local, Sub};
 use roxmltree::{Document, Node};
@@ -36,15 +37,25 @@ pub fn shape(doc: &Document, n: Node, warnings: &mut Vec<String>) -> Result<Vec<
                 warnings.push(format!("{name} has zero width or height, so is not drawn"));
                 return Ok(vec![]);
             }
+            // SVG 2, "The rect element": a missing (`auto`) radius is the other one, both
+            // are clamped to half the side, and a zero radius makes square corners.
             let (rx, ry) = (length(doc, n, "rx")?, length(doc, n, "ry")?);
+            if let Some(r) = rx {
+                negative("rx", r)?;
+            }
+            if let Some(r) = ry {
+                negative("ry", r)?;
+            }
             let (rx, ry) = match (rx, ry) {
                 (None, None) => (0.0, 0.0),
                 (Some(r), None) | (None, Some(r)) => (r, r),
                 (Some(a), Some(b)) => (a, b),
             };
-            negative("rx", rx)?;
-            negative("ry", ry)?;
-            let (rx, ry) = (rx.min(w / 2.0), ry.min(h / 2.0));
+            let (rx, ry) = if rx > 0.0 && ry > 0.0 {
+                (rx.min(w / 2.0), ry.min(h / 2.0))
+            } else {
+                (0.0, 0.0)
+            };
             let p = |px: f64, py: f64| Point::new(px, py);
             let mut pieces = vec![];
             let sides = [
@@ -59,7 +70,7 @@ pub fn shape(doc: &Document, n: Node, warnings: &mut Vec<String>) -> Result<Vec<
                 ("bottom-left", p(x + rx, y + h - ry)),
                 ("top-left", p(x + rx, y + ry)),
             ];
-            let round = rx > 0.0 && ry > 0.0;
+            let round = rx > 0.0;
             for k in 0..4 {
                 let (side, a, b) = sides[k];
                 pieces.push((seg(a, b), format!("{name} {side} side")));
