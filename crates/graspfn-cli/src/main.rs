@@ -7,6 +7,8 @@ use graspfn::report::{json, table};
 use graspfn::{analyze, read, Analysis, PlanKind};
 use std::process::ExitCode;
 
+mod batch;
+
 /// Sensorless orienting of flat parts with a parallel-jaw gripper: diameter and radius
 /// functions, squeeze, push and push-grasp functions, and optimal plans.
 #[derive(Parser)]
@@ -43,6 +45,11 @@ enum Command {
         /// ±DEG degrees, independently (and among those the most robust).
         #[arg(long, value_name = "DEG", default_value_t = 0.0)]
         angle_error: f64,
+        /// The shortest plan that works for every center of mass within LEN (the part's
+        /// units) of the nominal one (push-grasp plans of polygons without rotational
+        /// symmetry; a squeeze does not depend on the center of mass).
+        #[arg(long, value_name = "LEN", default_value_t = 0.0)]
+        com_error: f64,
         #[command(flatten)]
         read: ReadArgs,
     },
@@ -79,6 +86,9 @@ enum Command {
     /// A local web page (draw or drop a part, see its functions, watch its plans) and a
     /// JSON API (`POST /api/analyze`, `/api/plan`, `/api/report`).
     Serve(ServeArgs),
+    /// Every part of a catalog, in parallel: one JSON line per part (its analysis and
+    /// both plans, or its error) and a CSV summary.
+    Batch(batch::BatchArgs),
 }
 
 /// `graspfn serve`'s options.
@@ -218,7 +228,7 @@ fn load(path: &str, opts: &read::ReadOptions) -> Result<(graspfn::Part, Analysis
 /// disagreement is printed and becomes exit status 3.
 fn check<'a>(
     path: &str,
-    part: &graspfn::Part,
+    part: &'a graspfn::Part,
     a: &'a Analysis,
 ) -> Result<graspfn::verify::Checked<'a>, ExitCode> {
     graspfn::verify::check(part, a).map_err(|d| {
@@ -351,10 +361,15 @@ fn run(cli: Cli) -> ExitCode {
             push_grasp,
             json,
             angle_error,
+            com_error,
             read,
         } => {
             if !(angle_error.is_finite() && (0.0..90.0).contains(&angle_error)) {
                 eprintln!("error: --angle-error must be a number of degrees in [0, 90)");
+                return ExitCode::from(2);
+            }
+            if !(com_error.is_finite() && com_error >= 0.0) {
+                eprintln!("error: --com-error must be a length, 0 or more");
                 return ExitCode::from(2);
             }
             let (p, a) = match load(&part, &read.options()) {
@@ -370,7 +385,7 @@ fn run(cli: Cli) -> ExitCode {
             } else {
                 PlanKind::Squeeze
             };
-            match checked.plan_for(kind, angle_error.to_radians()) {
+            match checked.plan_for_class(kind, angle_error.to_radians(), com_error) {
                 Ok(p) => {
                     if json {
                         print_json(&json::plan_report(&p))
@@ -381,7 +396,16 @@ fn run(cli: Cli) -> ExitCode {
                 }
                 Err(graspfn::verify::Refusal::NoPlan(e)) => {
                     eprintln!("graspfn: {part}: {e}");
-                    if angle_error > 0.0 {
+                    if com_error > 0.0 && kind == PlanKind::PushGrasp {
+                        match graspfn::plan::com::largest_com_error(&a, angle_error.to_radians()) {
+                            Some(top) => eprintln!(
+                                "graspfn: {part}: the largest center-of-mass error a push-grasp plan tolerates{} is {top:.6}",
+                                if angle_error > 0.0 { format!(" with ±{angle_error}° of angle error") } else { String::new() }
+                            ),
+                            None => eprintln!("graspfn: {part}: no center-of-mass error is tolerated (see above)"),
+                        }
+                    }
+                    if angle_error > 0.0 && com_error == 0.0 {
                         if let Some(top) = graspfn::plan::largest_angle_error(a.transfer(kind)) {
                             eprintln!(
                                 "graspfn: {part}: the largest gripper angle error a {} plan tolerates is ±{:.4}°",
@@ -421,5 +445,6 @@ fn run(cli: Cli) -> ExitCode {
             read,
         } => report(&part, &out, starts, &read.options()),
         Command::Serve(args) => serve(args),
+        Command::Batch(args) => batch::run(args),
     }
 }

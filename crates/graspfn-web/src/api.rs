@@ -11,8 +11,9 @@
 //! * `element=ID`, `layer=NAME`, `units=U`, `join_tolerance=LEN`: the command line's
 //!   `--element`, `--layer`, `--units`, `--join-tolerance`;
 //! * `/api/plan`: `push_grasp=true` (or `kind=push-grasp`) for a push-grasp plan,
-//!   `angle_error=DEG` for the shortest plan that tolerates that gripper angle error
-//!   (`graspfn plan --angle-error`);
+//!   `angle_error=DEG` and `com_error=LEN` for the shortest plan that tolerates that
+//!   gripper angle error and center-of-mass error (`graspfn plan --angle-error
+//!   --com-error`);
 //! * `/api/report`: `bundle=json` for every file of the report as JSON instead of the
 //!   HTML page, `starts=0,90,40,180` for the traces (`--starts`);
 //! * `/api/view`: `starts=…` for the animation and the traces.
@@ -194,6 +195,8 @@ pub struct Params {
     pub push_grasp: bool,
     /// `/api/plan`: the gripper angle error the plan must tolerate, degrees.
     pub angle_error_deg: f64,
+    /// `/api/plan`: the center-of-mass error the plan must tolerate (the part's units).
+    pub com_error: f64,
     /// `/api/report`: every file as JSON.
     pub bundle_json: bool,
     /// Initial orientations of the traces and the animation, degrees.
@@ -263,6 +266,12 @@ fn parse_params(
                 }
             }
             ("push_grasp" | "push-grasp", Route::Plan) => p.push_grasp = truthy(k, v)?,
+            ("com_error" | "com-error", Route::Plan) => {
+                p.com_error = match v.trim().parse::<f64>() {
+                    Ok(x) if x.is_finite() && x >= 0.0 => x,
+                    _ => return Err(ApiError::bad(k, format!("'{v}' is not a length"))),
+                }
+            }
             ("angle_error" | "angle-error", Route::Plan) => {
                 p.angle_error_deg = match v.trim().parse::<f64>() {
                     Ok(x) if x.is_finite() && (0.0..90.0).contains(&x) => x,
@@ -334,7 +343,8 @@ fn known(route: Route) -> &'static str {
     match route {
         Route::Analyze => "format, name, element, layer, units, join_tolerance",
         Route::Plan => {
-            "format, name, element, layer, units, join_tolerance, push_grasp, kind, angle_error"
+            "format, name, element, layer, units, join_tolerance, push_grasp, kind, angle_error, \
+             com_error"
         }
         Route::Report => "format, name, element, layer, units, join_tolerance, bundle, starts",
         Route::View => "format, name, element, layer, units, join_tolerance, starts",
@@ -682,7 +692,7 @@ async fn plan_route(
         };
         let checked = graspfn::verify::check(&a.loaded.part, &a.analysis)
             .map_err(|d| ApiError::disagreement(&d))?;
-        match checked.plan_for(kind, p.angle_error_deg.to_radians()) {
+        match checked.plan_for_class(kind, p.angle_error_deg.to_radians(), p.com_error) {
             Ok(plan) => Ok(json::plan_report(&plan)),
             Err(graspfn::verify::Refusal::NoPlan(e)) => Err(ApiError::no_plan(&e)),
             Err(graspfn::verify::Refusal::Disagreement(d)) => Err(ApiError::disagreement(&d)),

@@ -229,6 +229,23 @@ impl Analysis {
         plan::plan_for(self.transfer(kind), eps)
     }
 
+    /// The shortest plan for gripper angle errors up to `±eps` radians and a center of
+    /// mass anywhere within `rho` of this one: a squeeze does not depend on the center
+    /// of mass ([`plan::plan_for`]); a push-grasp plan for `rho > 0` is made on the
+    /// envelope of the class ([`plan::com::plan_for_com`], polygons only).
+    pub fn plan_for_class(&self, kind: PlanKind, eps: f64, rho: f64) -> Result<Plan, NoPlan> {
+        match kind {
+            PlanKind::PushGrasp if rho > 0.0 => plan::com::plan_for_com(self, rho, eps),
+            _ => {
+                let mut p = self.plan_for(kind, eps)?;
+                if kind == PlanKind::Squeeze {
+                    p.com_error = rho;
+                }
+                Ok(p)
+            }
+        }
+    }
+
     /// `d(θ)` (θ in radians).
     pub fn diameter_at(&self, theta: f64) -> f64 {
         let hull = self.local_hull.as_ref().unwrap_or(&self.hull);

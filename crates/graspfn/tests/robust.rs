@@ -199,3 +199,119 @@ fn a_random_curved_part_has_margins_at_least_its_class() {
         assert!(plan.verified && plan.margin >= 0.5 * top);
     }
 }
+
+#[test]
+fn push_grasp_plans_for_a_center_of_mass_in_a_disc_hold_for_ten_thousand_members() {
+    use graspfn::plan::com::plan_for_com;
+    let (mut checked_parts, mut equal, mut asymmetric) = (0, 0, 0);
+    for (name, pts) in parts() {
+        let part = polygon(&pts);
+        let a = analyze(&part).unwrap();
+        let c0 = a.center_of_mass;
+        let size = pts.iter().map(|p| (*p - c0).hypot()).fold(0.0, f64::max);
+        let plain = graspfn::plan::plan(a.transfer(PlanKind::PushGrasp)).unwrap();
+        if plain.symmetry < TAU - 1e-9 {
+            // Symmetric parts: the planner orients modulo the full turn only; refused.
+            assert!(plan_for_com(&a, 1e-3 * size, 0.0).is_err(), "{name}");
+            continue;
+        }
+        asymmetric += 1;
+        // No error at all: as long as today's plan, or longer where the center of mass
+        // projects onto a vertex (the L-shape's), whose padded band the envelope must
+        // count as a possible rest.
+        let zero = plan_for_com(&a, 0.0, 0.0).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(zero.actions.len() >= plain.actions.len(), "{name}");
+        equal += usize::from(zero.actions.len() == plain.actions.len());
+        let mut rng = Rng(99);
+        for (rho_rel, eps) in [(1e-3, 0.0), (1e-2, 0.0), (3e-2, 0.2 * DEG)] {
+            let rho = rho_rel * size;
+            let Ok(plan) = plan_for_com(&a, rho, eps) else {
+                continue;
+            };
+            assert!(plan.margin >= eps);
+            checked_parts += 1;
+            // 10⁴ members: a center in the disc (uniform), a start, action errors.
+            let mut finals = Vec::new();
+            for m in 0..100 {
+                let (r, t) = (rho * rng.next().sqrt(), rng.next() * TAU);
+                let c = if m == 0 {
+                    c0
+                } else {
+                    Point::new(c0.x + r * t.cos(), c0.y + r * t.sin())
+                };
+                let brute = Brute::new(pts.clone(), c);
+                finals.extend(self::finals(
+                    &brute,
+                    PlanKind::PushGrasp,
+                    &plan.actions,
+                    eps,
+                    100,
+                    m as u64 + 1,
+                ));
+            }
+            let s = spread(&finals, TAU);
+            assert!(
+                s < 1e-7,
+                "{name}: ρ = {rho_rel}·size, ±{:.2}°: finals spread over {:.6}° ({} actions)",
+                eps / DEG,
+                s / DEG,
+                plan.actions.len()
+            );
+        }
+    }
+    assert!(checked_parts >= 6, "{checked_parts}");
+    assert!(
+        equal + 1 >= asymmetric,
+        "{equal} of {asymmetric} as long as today's"
+    );
+}
+
+#[test]
+fn class_plans_are_verified_on_members_and_refused_where_they_cannot_be() {
+    use graspfn::plan::com::largest_com_error;
+    let pts = random_polygon(1, 9, 3);
+    let part = polygon(&pts);
+    let a = analyze(&part).unwrap();
+    let checked = graspfn::verify::check(&part, &a).unwrap();
+    let top = largest_com_error(&a, 0.0).unwrap();
+    assert!(top > 0.0);
+    let plan = checked
+        .plan_for_class(PlanKind::PushGrasp, 0.1 * DEG, 0.5 * top)
+        .unwrap();
+    assert!(plan.verified && plan.com_error == 0.5 * top && plan.margin >= 0.1 * DEG);
+    // A squeeze does not depend on the center of mass: the plan for the angle error.
+    let sq = checked
+        .plan_for_class(PlanKind::Squeeze, 0.1 * DEG, 0.5 * top)
+        .unwrap();
+    assert_eq!(
+        sq.actions,
+        checked
+            .plan_for(PlanKind::Squeeze, 0.1 * DEG)
+            .unwrap()
+            .actions
+    );
+    // Past the largest: no plan.
+    assert!(checked
+        .plan_for_class(PlanKind::PushGrasp, 0.0, 1.01 * top + 1e-9)
+        .is_err());
+    // A disc that leaves the hull, a symmetric part, a curved part: refused, saying why.
+    let e = a.plan_for_class(PlanKind::PushGrasp, 0.0, 1e3).unwrap_err();
+    assert!(e.reason.contains("outside the part's hull"), "{e}");
+    let square = polygon(&[
+        Point::new(0.0, 0.0),
+        Point::new(1.0, 0.0),
+        Point::new(1.0, 1.0),
+        Point::new(0.0, 1.0),
+    ]);
+    let e = analyze(&square)
+        .unwrap()
+        .plan_for_class(PlanKind::PushGrasp, 0.0, 0.01)
+        .unwrap_err();
+    assert!(e.reason.contains("symmetry"), "{e}");
+    let flower = common::curves::flower(12);
+    let e = analyze(&flower)
+        .unwrap()
+        .plan_for_class(PlanKind::PushGrasp, 0.0, 0.01)
+        .unwrap_err();
+    assert!(e.reason.contains("polygons only"), "{e}");
+}

@@ -83,6 +83,11 @@ pub struct Plan {
     /// The gripper angle error the plan was made for ([`plan_for`]), radians: its margin
     /// is at least this.
     pub angle_error: f64,
+    /// The center-of-mass error the plan was made for
+    /// ([`plan_for_com`](crate::plan::com::plan_for_com)): it holds for every center of
+    /// mass within this distance of the nominal one (the part's units; 0 for the nominal
+    /// center only).
+    pub com_error: f64,
     /// Whether every initial orientation, propagated as intervals through the transfer
     /// function the plan was made from, ends at the final angle.
     pub propagated: bool,
@@ -239,6 +244,7 @@ pub fn plan_for(f: &Transfer, eps: f64) -> Result<Plan, NoPlan> {
     }
     Ok(Plan {
         angle_error: eps,
+        com_error: 0.0,
         kind,
         final_angle,
         actions,

@@ -9,9 +9,11 @@
 //! | module | what |
 //! |---|---|
 //! | [`goldberg`] | the planner, backwards from the widest step |
+//! | [`com`] | push-grasp plans for a center of mass anywhere in a disc (polygons) |
 //! | [`propagate`] | every orientation propagated through the transfer function, and the margin |
 //! | [`robustness`] | plan length against gripper angle error |
 
+pub mod com;
 pub mod goldberg;
 pub mod propagate;
 pub mod robustness;

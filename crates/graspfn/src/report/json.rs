@@ -135,11 +135,15 @@ pub struct PlanReport {
 }
 
 /// A tolerance class (issue 13): every action's gripper angle off by up to
-/// `±angle_error_deg`, independently.
+/// `±angle_error_deg`, independently, and the center of mass anywhere within
+/// `com_error` of the nominal one.
 #[derive(Clone, Copy, Debug, Serialize)]
 pub struct CertifiedFor {
     /// The largest gripper angle error, degrees.
     pub angle_error_deg: f64,
+    /// The largest distance of the center of mass from the nominal one (the part's
+    /// units).
+    pub com_error: f64,
 }
 
 /// One stage of a plan.
@@ -266,6 +270,7 @@ pub fn plan_report(p: &Plan) -> PlanReport {
         margin_deg: deg(p.margin),
         certified_for: CertifiedFor {
             angle_error_deg: deg(p.angle_error),
+            com_error: p.com_error,
         },
         margin_beyond_deg: deg(p.margin - p.angle_error),
         verified: p.verified,

@@ -162,6 +162,13 @@ pub fn plan_table(name: &str, p: &Plan) -> String {
         deg(p.final_angle)
     );
     let _ = writeln!(s, "  margin: ±{:.2}° per action", deg(p.margin));
+    if p.com_error > 0.0 {
+        let _ = writeln!(
+            s,
+            "  made for every center of mass within {} of the nominal one",
+            p.com_error
+        );
+    }
     if p.angle_error > 0.0 {
         let _ = writeln!(
             s,

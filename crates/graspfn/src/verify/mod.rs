@@ -16,8 +16,10 @@
 //! | [`extrema`] | the reported extrema checked against the part |
 //! | [`symmetry`] | the symmetry a plan claims, checked on the part's extrema |
 //! | [`simulate`] | plans simulated on the part |
+//! | [`members`] | plans for a center-of-mass class simulated on members of it |
 
 pub mod extrema;
+pub mod members;
 pub mod simulate;
 pub mod support;
 pub mod symmetry;
@@ -67,13 +69,15 @@ impl From<Refusal> for NoPlan {
 /// [`Checked::plan`], so that no plan is called verified on unchecked extrema.
 #[derive(Clone, Copy, Debug)]
 pub struct Checked<'a> {
+    part: &'a Part,
     analysis: &'a Analysis,
     certificate: Certificate,
 }
 
 /// Checks the analysis of `part` ([`check_analysis`]).
-pub fn check<'a>(part: &Part, a: &'a Analysis) -> Result<Checked<'a>, Disagreement> {
+pub fn check<'a>(part: &'a Part, a: &'a Analysis) -> Result<Checked<'a>, Disagreement> {
     Ok(Checked {
+        part,
         analysis: a,
         certificate: check_analysis(part, a)?,
     })
@@ -100,8 +104,19 @@ impl Checked<'_> {
     /// ([`Analysis::plan_for`]), simulated on the part with action errors up to its margin
     /// (at least `eps`), as [`Checked::plan`].
     pub fn plan_for(&self, kind: PlanKind, eps: f64) -> Result<Plan, Refusal> {
-        let mut plan = self.analysis.plan_for(kind, eps)?;
+        self.plan_for_class(kind, eps, 0.0)
+    }
+
+    /// The plan for gripper angle errors up to `±eps` radians and a center of mass
+    /// anywhere within `rho` of the analysis's ([`Analysis::plan_for_class`]), simulated
+    /// on the part, and for `rho > 0` also on members of the class
+    /// ([`members::check_members`]).
+    pub fn plan_for_class(&self, kind: PlanKind, eps: f64, rho: f64) -> Result<Plan, Refusal> {
+        let mut plan = self.analysis.plan_for_class(kind, eps, rho)?;
         check_plan(self.analysis, &plan)?;
+        if rho > 0.0 && kind == PlanKind::PushGrasp {
+            members::check_members(self.part, self.analysis.center_of_mass, &plan, rho)?;
+        }
         plan.verified = plan.propagated;
         Ok(plan)
     }
