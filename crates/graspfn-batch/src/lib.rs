@@ -128,10 +128,25 @@ pub fn plan(
     kind: PlanKind,
     angle_error: f64,
 ) -> Result<graspfn::Plan, Failure> {
-    checked.plan_for(kind, angle_error).map_err(|r| match r {
-        Refusal::NoPlan(n) => Failure::new(FailureKind::NoPlan, file, "", n),
-        Refusal::Disagreement(d) => Failure::new(FailureKind::Disagreement, file, "", d),
-    })
+    plan_for_class(file, checked, kind, angle_error, 0.0)
+}
+
+/// The verified plan of `kind` for gripper angle errors up to `±angle_error` radians and
+/// a center of mass anywhere within `com_error` of the nominal one
+/// (`Checked::plan_for_class`).
+pub fn plan_for_class(
+    file: &str,
+    checked: &Checked<'_>,
+    kind: PlanKind,
+    angle_error: f64,
+    com_error: f64,
+) -> Result<graspfn::Plan, Failure> {
+    checked
+        .plan_for_class(kind, angle_error, com_error)
+        .map_err(|r| match r {
+            Refusal::NoPlan(n) => Failure::new(FailureKind::NoPlan, file, "", n),
+            Refusal::Disagreement(d) => Failure::new(FailureKind::Disagreement, file, "", d),
+        })
 }
 
 /// How every part of a batch is read and planned.

@@ -538,6 +538,11 @@ impl Plan {
     fn angle_error_deg(&self) -> f64 {
         self.report.certified_for.angle_error_deg
     }
+    /// The center-of-mass error the plan was made and checked for (the part's units).
+    #[getter]
+    fn com_error(&self) -> f64 {
+        self.report.certified_for.com_error
+    }
     /// `margin_deg` less `angle_error_deg`.
     #[getter]
     fn margin_beyond_deg(&self) -> f64 {
@@ -838,8 +843,11 @@ impl Analysis {
     /// The shortest verified plan of `kind` (`"squeeze"` or `"push-grasp"`) that
     /// tolerates a gripper angle error of ±`angle_error` DEGREES (as `graspfn plan
     /// --angle-error`), checked on the part. Raises `NoPlan` when none exists (a disc),
-    /// `Disagreement` when the check refuses it; `com_error` and `shape_tolerance` must
-    /// be 0 (those tolerance classes are not built yet: `ValueError`).
+    /// `Disagreement` when the check refuses it. `com_error` (the part's units): the plan
+    /// holds for every center of mass within it of the nominal one (as `graspfn plan
+    /// --com-error`: push-grasp plans of polygons without rotational symmetry; a squeeze
+    /// does not depend on the center of mass). `shape_tolerance` must be 0 (not built
+    /// yet: `ValueError`).
     #[pyo3(signature = (kind="squeeze", *, angle_error=0.0, com_error=0.0, shape_tolerance=0.0))]
     fn plan(
         &self,
@@ -863,7 +871,11 @@ impl Analysis {
                 "angle_error must be a number of degrees in [0, 90)",
             ));
         }
-        zero_only("com_error", com_error, "an error of the center of mass")?;
+        if !(com_error.is_finite() && com_error >= 0.0) {
+            return Err(PyValueError::new_err(
+                "com_error must be a length, 0 or more",
+            ));
+        }
         zero_only(
             "shape_tolerance",
             shape_tolerance,
@@ -872,7 +884,13 @@ impl Analysis {
         let (src, a) = (self.src.clone(), self.analysis.clone());
         let report = compute(py, &self.src.file, move || {
             let checked = graspfn_batch::check(&src.file, &src.loaded.part, &a)?;
-            let p = graspfn_batch::plan(&src.file, &checked, kind, angle_error.to_radians())?;
+            let p = graspfn_batch::plan_for_class(
+                &src.file,
+                &checked,
+                kind,
+                angle_error.to_radians(),
+                com_error,
+            )?;
             Ok(rj::plan_report(&p))
         })?;
         Ok(Plan { report })

@@ -89,7 +89,7 @@ def analysis_dict(a):
 def plan_dict(p):
     return {
         "kind": p.kind, "actions_deg": p.actions_deg, "final_deg": p.final_deg, "symmetry_deg": p.symmetry_deg,
-        "margin_deg": p.margin_deg, "certified_for": {"angle_error_deg": p.angle_error_deg},
+        "margin_deg": p.margin_deg, "certified_for": {"angle_error_deg": p.angle_error_deg, "com_error": p.com_error},
         "margin_beyond_deg": p.margin_beyond_deg, "verified": p.verified,
         "stages": [{"action_deg": s.action_deg, "interval_deg": list(s.interval_deg), "input_deg": list(s.input_deg),
                     "output_deg": list(s.output_deg)} for s in p.stages],
@@ -266,8 +266,10 @@ def test_no_plan_and_its_fields():
 
 
 def test_arguments_refused(flint):
-    with pytest.raises(ValueError, match="not built yet"):
-        flint.plan("squeeze", com_error=0.1)
+    with pytest.raises(ValueError, match="com_error"):
+        flint.plan("squeeze", com_error=-0.1)
+    with pytest.raises(graspfn.NoPlan, match="polygons only"):
+        flint.plan("push-grasp", com_error=0.1)
     with pytest.raises(ValueError, match="not built yet"):
         flint.plan("squeeze", shape_tolerance=0.1)
     assert flint.plan("squeeze", com_error=0.0, shape_tolerance=0.0).verified
@@ -387,3 +389,12 @@ def test_threads_run_at_once(catalog):
     for t in threads:
         t.join()
     assert len({json.dumps(v) for v in results.values()}) == 1
+
+
+def test_com_error_plans_equal_the_command_line():
+    path = ROOT / "examples" / "random12.json"
+    a = graspfn.read(str(path)).analyze()
+    p = a.plan("push-grasp", angle_error=1.0, com_error=0.5)
+    cli = cli_json("plan", path, "--push-grasp", "--angle-error", "1", "--com-error", "0.5", "--json")
+    assert p.actions_deg == cli["actions_deg"] and p.com_error == 0.5 and p.verified
+    assert cli["certified_for"] == {"angle_error_deg": 1.0, "com_error": 0.5}

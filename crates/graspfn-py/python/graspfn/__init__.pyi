@@ -195,6 +195,8 @@ class Plan:
     @property
     def angle_error_deg(self) -> float: ...
     @property
+    def com_error(self) -> float: ...
+    @property
     def margin_beyond_deg(self) -> float: ...
     @property
     def verified(self) -> bool: ...
@@ -263,7 +265,8 @@ class Analysis:
     ) -> Plan:
         """The shortest verified plan tolerating ±``angle_error`` DEGREES of gripper angle
         error. Raises ``NoPlan``, ``Disagreement``; ``ValueError`` for a non-zero
-        ``com_error`` or ``shape_tolerance`` (not built yet)."""
+        ``shape_tolerance`` (not built yet); ``com_error`` is a length (push-grasp plans
+        of polygons without rotational symmetry)."""
     def report(self, dir: StrPath, *, starts_deg: Optional[Sequence[float]] = None) -> List[str]:
         """Writes ``graspfn report``'s pictures and page into ``dir``; the paths written."""
     def to_json(self) -> str:
