@@ -315,3 +315,57 @@ fn class_plans_are_verified_on_members_and_refused_where_they_cannot_be() {
         .unwrap_err();
     assert!(e.reason.contains("polygons only"), "{e}");
 }
+
+/// The note's figures: for each part, the certified margin of the plan made for half
+/// the largest angle error, against the smallest error amplitude at which the oracle's
+/// simulation of random members (and the ±a patterns) breaks it.
+/// `cargo test --release -p graspfn --test robust -- --ignored --nocapture`
+#[test]
+#[ignore]
+fn certified_against_empirical_tolerances() {
+    for (name, pts) in parts() {
+        let part = polygon(&pts);
+        let a = analyze(&part).unwrap();
+        let c = polyline_centroid(&pts);
+        let brute = Brute::new(pts.clone(), c);
+        for kind in [PlanKind::Squeeze, PlanKind::PushGrasp] {
+            let f = a.transfer(kind);
+            let top = largest_angle_error(f).unwrap();
+            if top >= std::f64::consts::PI - 1e-9 {
+                println!("{name:>10} {kind:?}: one action, any error");
+                continue;
+            }
+            let plan = plan_for(f, 0.5 * top).unwrap();
+            let breaks = |amp: f64| {
+                spread(
+                    &finals(&brute, kind, &plan.actions, amp, 4000, 11),
+                    plan.symmetry,
+                ) > 1e-7
+            };
+            let (mut lo, mut hi) = (plan.margin, 0.25 * plan.symmetry);
+            if !breaks(hi) {
+                println!(
+                    "{name:>10} {kind:?}: certified {:.4}°, unbroken up to {:.4}°",
+                    plan.margin / DEG,
+                    hi / DEG
+                );
+                continue;
+            }
+            for _ in 0..40 {
+                let mid = 0.5 * (lo + hi);
+                if breaks(mid) {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            println!(
+                "{name:>10} {kind:?}: {} actions, certified {:.4}°, breaks at {:.4}°, ratio {:.3}",
+                plan.actions.len(),
+                plan.margin / DEG,
+                hi / DEG,
+                plan.margin / hi
+            );
+        }
+    }
+}
