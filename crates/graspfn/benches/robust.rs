@@ -3,7 +3,6 @@
 //! table of the flint stone.
 
 #[path = "../tests/common/mod.rs"]
-#[allow(dead_code)]
 mod common;
 
 use common::{ellipse_polygon, random_polygon};
