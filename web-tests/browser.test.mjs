@@ -172,6 +172,20 @@ async function main() {
   await page.screenshot({ path: join(shots, 'flint.png'), fullPage: true });
   await page.locator('#anim-push-grasp').screenshot({ path: join(shots, 'flint-push-grasp-animation.png') });
 
+  // 1b. The tolerance sliders plan again: a gripper angle error makes a plan made for it.
+  await page.evaluate(() => { delete document.body.dataset.shown; });
+  await page.locator('#tol-angle').fill('2');
+  await page.waitForSelector('body[data-shown="flint stone"]', { timeout: 30_000 });
+  const made = await page.textContent('#plan-summary');
+  check('the angle-error slider re-plans for ±2°', made.includes('made for gripper errors of ±2.00°'), made);
+  const robust = await (await fetch(base + '/api/plan?push_grasp=true&angle_error=2', {
+    method: 'POST', body: readFileSync(flint), headers: { 'Content-Type': 'application/json' },
+  })).json();
+  const pgText = await page.$eval('#plan-push-grasp .actions', (e) => e.textContent).catch(() => '');
+  check('the page shows the API\'s plan for ±2°', robust.actions_deg.every((x) => pgText.includes(fmt2(x) + '°')), pgText);
+  await page.locator('#tol-angle').fill('0');
+  await page.waitForTimeout(600);
+
   // 2. A triangle drawn by clicks, closed on its first vertex.
   check('Clear is off on an empty board', await page.isDisabled('#clear'));
   // Mouse positions are in the viewport: bring the board into it first.

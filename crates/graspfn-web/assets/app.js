@@ -27,6 +27,7 @@
     current: null, // {body, name, params, drawn}
     anims: [],
     seq: 0,
+    width: 0, // the current part's largest diameter, for the center-of-mass slider
   };
 
   // ---------------------------------------------------------------- errors
@@ -81,14 +82,29 @@
     return res;
   }
 
-  async function analyse(body, name, drawn) {
+  // The plans' tolerance class, from the sliders: the gripper angle error in degrees,
+  // the center-of-mass error as a share of the part's width (sent as a length).
+  function tolerances() {
+    const angle = Number($('tol-angle').value);
+    const com = Number($('tol-com').value) / 100 * (state.width || 0);
+    return { angle_error: angle > 0 ? String(angle) : '', com_error: com > 0 ? String(com) : '' };
+  }
+  function resetTolerances() {
+    $('tol-angle').value = '0';
+    $('tol-com').value = '0';
+    $('tol-angle-out').textContent = '0.0';
+    $('tol-com-out').textContent = '0.00';
+  }
+
+  async function analyse(body, name, drawn, replan) {
     const params = Object.assign({ name }, readOptions());
     const starts = $('opt-starts').value.trim();
+    if (!replan) resetTolerances();
     const seq = ++state.seq;
     clearError();
     $('busy').hidden = false;
     try {
-      const res = await post('/api/view', body, Object.assign({ starts }, params));
+      const res = await post('/api/view', body, Object.assign({ starts }, params, replan ? tolerances() : {}));
       const view = await res.json();
       if (seq !== state.seq) return;
       state.current = { body, name, params, drawn };
@@ -104,6 +120,18 @@
     } finally {
       if (seq === state.seq) $('busy').hidden = true;
     }
+  }
+
+  // Moving a slider plans again for the new class (after it rests for a moment).
+  let replanTimer = null;
+  for (const [id, out, digits] of [['tol-angle', 'tol-angle-out', 1], ['tol-com', 'tol-com-out', 2]]) {
+    $(id).addEventListener('input', () => {
+      $(out).textContent = Number($(id).value).toFixed(digits);
+      clearTimeout(replanTimer);
+      replanTimer = setTimeout(() => {
+        if (state.current) analyse(state.current.body, state.current.name, state.current.drawn, true);
+      }, 250);
+    });
   }
 
   // ---------------------------------------------------------------- downloads
@@ -317,10 +345,18 @@
     $('summary').textContent = 'Convex hull of ' + a.hull.vertices + ' vertices, perimeter ' + fmt(a.hull.perimeter, 4) + u +
       '; center of mass (' + fmt(a.center_of_mass[0], 4) + ', ' + fmt(a.center_of_mass[1], 4) + ')' + u +
       '; area ' + fmt(a.area, 4) + (a.units ? ' ' + a.units + '²' : '') + '. Angles are jaw directions θ in degrees, counterclockwise, in the part\'s frame.';
+    state.width = Math.max(0, ...a.diameter.extrema.map((e) => e.value));
+    const made = (p) => {
+      const c = p.certified_for || {};
+      const parts = [];
+      if (c.angle_error_deg > 0) parts.push('gripper errors of ±' + fmt(c.angle_error_deg) + '°');
+      if (c.com_error > 0) parts.push('a center of mass anywhere within ' + fmt(c.com_error, 4) + u);
+      return parts.length ? ' (made for ' + parts.join(' and ') + ')' : '';
+    };
     const line = (pv, what) => pv.plan
       ? what + ': ' + pv.plan.actions_deg.length + ' action' + (pv.plan.actions_deg.length === 1 ? '' : 's') + ' at ' +
         pv.plan.actions_deg.map((x) => fmt(x) + '°').join(', ') + '; ends at θ = ' + fmt(pv.plan.final_deg) + '° up to ' +
-        trim(pv.plan.symmetry_deg) + '°, margin ±' + fmt(pv.plan.margin_deg) + '°'
+        trim(pv.plan.symmetry_deg) + '°, margin ±' + fmt(pv.plan.margin_deg) + '°' + made(pv.plan)
       : what + ': no plan (' + pv.no_plan + ')';
     $('plan-summary').innerHTML = '<strong>' + esc(line(v.plans.squeeze, 'Squeeze plan')) + '</strong><br><strong>' +
       esc(line(v.plans.push_grasp, 'Push-grasp plan')) + '</strong>';

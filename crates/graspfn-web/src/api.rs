@@ -266,13 +266,13 @@ fn parse_params(
                 }
             }
             ("push_grasp" | "push-grasp", Route::Plan) => p.push_grasp = truthy(k, v)?,
-            ("com_error" | "com-error", Route::Plan) => {
+            ("com_error" | "com-error", Route::Plan | Route::View) => {
                 p.com_error = match v.trim().parse::<f64>() {
                     Ok(x) if x.is_finite() && x >= 0.0 => x,
                     _ => return Err(ApiError::bad(k, format!("'{v}' is not a length"))),
                 }
             }
-            ("angle_error" | "angle-error", Route::Plan) => {
+            ("angle_error" | "angle-error", Route::Plan | Route::View) => {
                 p.angle_error_deg = match v.trim().parse::<f64>() {
                     Ok(x) if x.is_finite() && (0.0..90.0).contains(&x) => x,
                     _ => {
@@ -347,7 +347,9 @@ fn known(route: Route) -> &'static str {
              com_error"
         }
         Route::Report => "format, name, element, layer, units, join_tolerance, bundle, starts",
-        Route::View => "format, name, element, layer, units, join_tolerance, starts",
+        Route::View => {
+            "format, name, element, layer, units, join_tolerance, starts, angle_error, com_error"
+        }
     }
 }
 
@@ -763,7 +765,13 @@ async fn view_route(
     let max_name = state.config.max_name;
     let r = compute(&state, place, move || {
         let a = load(&bytes, &p, max_name)?;
-        Ok(view::view(&a.loaded, &a.analysis, p.starts.as_deref()))
+        let class = (p.angle_error_deg, p.com_error);
+        Ok(view::view(
+            &a.loaded,
+            &a.analysis,
+            p.starts.as_deref(),
+            class,
+        ))
     })
     .await?;
     json_response(&r, state.config.answer_limit)

@@ -359,6 +359,7 @@ fn plan_pictures_hold_one_trace_cell_per_start_and_action() {
     let (part, a) = example("pie");
     let opts = ReportOptions {
         starts_deg: vec![-30.0, 0.0, 123.4, 359.0, 720.0, 15.0],
+        ..ReportOptions::default()
     };
     let r = build_report(&part, &a, &opts);
     check_traces(&r, &a, PlanKind::Squeeze, &opts.starts_deg);

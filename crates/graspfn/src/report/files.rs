@@ -10,12 +10,19 @@ pub struct ReportOptions {
     /// The initial world rotations of the plan traces, degrees (the paper's Figs. 12 and
     /// 17 use 0°, 90°, 40°, 180°).
     pub starts_deg: Vec<f64>,
+    /// The gripper angle error the plans must tolerate, radians
+    /// ([`Checked::plan_for_class`](crate::verify::Checked::plan_for_class)).
+    pub angle_error: f64,
+    /// The center-of-mass error the push-grasp plan must tolerate (the part's units).
+    pub com_error: f64,
 }
 
 impl Default for ReportOptions {
     fn default() -> Self {
         ReportOptions {
             starts_deg: vec![0.0, 90.0, 40.0, 180.0],
+            angle_error: 0.0,
+            com_error: 0.0,
         }
     }
 }

@@ -48,8 +48,12 @@ pub fn build_pictures(part: &Part, a: &Analysis, opts: &ReportOptions) -> Report
     // are checked first; a disagreement is shown where the plan would be.
     let (squeeze, push_grasp) = match crate::verify::check(part, a) {
         Ok(checked) => (
-            checked.plan(PlanKind::Squeeze).map_err(NoPlan::from),
-            checked.plan(PlanKind::PushGrasp).map_err(NoPlan::from),
+            checked
+                .plan_for_class(PlanKind::Squeeze, opts.angle_error, opts.com_error)
+                .map_err(NoPlan::from),
+            checked
+                .plan_for_class(PlanKind::PushGrasp, opts.angle_error, opts.com_error)
+                .map_err(NoPlan::from),
         ),
         Err(d) => {
             let refused = || {
