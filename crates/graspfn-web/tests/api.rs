@@ -175,7 +175,11 @@ async fn check_every_endpoint(bytes: &[u8], format: Format, name: &str, query: &
         .map(|f| f["name"].as_str().unwrap())
         .collect();
     assert_eq!(names, graspfn::report::FILES.to_vec());
-    assert_eq!(j["files"][8]["content"], want.index_html.as_str());
+    let index = graspfn::report::FILES
+        .iter()
+        .position(|f| *f == "index.html")
+        .unwrap();
+    assert_eq!(j["files"][index]["content"], want.index_html.as_str());
 
     let r = post(&format!("/api/view{}", q("")), bytes).await;
     assert_eq!(r.status, StatusCode::OK, "{name}: {}", r.text());

@@ -138,7 +138,8 @@ fn every_file_is_written_and_parses_as_xml() {
                     .descendants()
                     .filter(|n| n.is_element() && n.tag_name().name() == "svg")
                     .count();
-                assert_eq!(svgs, 8, "{name}: all eight pictures inline");
+                // Eight pictures and the robustness table's (issue 13).
+                assert_eq!(svgs, 9, "{name}: all nine pictures inline");
                 for n in d.descendants().filter(|n| n.is_element()) {
                     for at in ["src", "href"] {
                         if let Some(v) = n.attribute(at) {

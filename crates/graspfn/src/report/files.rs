@@ -54,7 +54,7 @@ pub fn file_in<'a>(files: &'a [(String, String)], name: &str) -> Option<&'a str>
 }
 
 /// The names of the files of a report, in the order they are written.
-pub const FILES: [&str; 9] = [
+pub const FILES: [&str; 10] = [
     "part.svg",
     "diameter.svg",
     "radius.svg",
@@ -63,5 +63,6 @@ pub const FILES: [&str; 9] = [
     "push_grasp.svg",
     "plan-squeeze.svg",
     "plan-push-grasp.svg",
+    "robustness.svg",
     "index.html",
 ];

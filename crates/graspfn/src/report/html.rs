@@ -339,6 +339,14 @@ pub fn index_html(
         pictures.get("plan-push-grasp.svg"),
         "Traces of the push-grasp plan; the pushing jaw is orange (the paper's Fig. 17)",
     );
+    figure(
+        &mut s,
+        "fig-robustness",
+        "robustness.svg",
+        pictures.get("robustness.svg"),
+        "Plan length against gripper angle error: each length up to the largest error a plan of \
+         that length tolerates (graspfn robustness)",
+    );
     s.push_str("</section>\n");
     let _ = writeln!(
         s,

@@ -6,7 +6,7 @@
 //! let part = read::json::parse_part(r#"{"name": "L", "polygon": [[0,0],[2,0],[2,1],[1,1],[1,2],[0,2]]}"#).unwrap();
 //! let analysis = analyze(&part).unwrap();
 //! let r = report::build_report(&part, &analysis, &report::ReportOptions::default());
-//! assert_eq!(r.files.len(), 9);
+//! assert_eq!(r.files.len(), 10); // eight pictures of the paper, robustness.svg, index.html
 //! assert!(r.file("diameter.svg").unwrap().contains("class=\"extremum"));
 //! ```
 
@@ -31,6 +31,8 @@ use std::path::{Path, PathBuf};
 /// "no plan" panels where the plans would be.
 pub fn build_report(part: &Part, a: &Analysis, opts: &ReportOptions) -> Report {
     let mut r = build_pictures(part, a, opts);
+    r.files
+        .push(("robustness.svg".into(), svg::robustness_svg(a)));
     let page = html::index_html(
         a,
         &r.squeeze,

@@ -26,10 +26,12 @@ pub mod common;
 pub mod function;
 pub mod part;
 pub mod plan;
+pub mod robustness;
 pub mod transfer;
 
 pub use common::max_radius;
 pub use function::{function_svg, Function};
 pub use part::part_svg;
 pub use plan::plan_svg;
+pub use robustness::robustness_svg;
 pub use transfer::transfer_svg;
