@@ -45,6 +45,9 @@ pub enum FailureKind {
     Disagreement,
     /// A bug in graspfn (a panic, caught): please report it with the part file.
     Internal,
+    /// The part took longer than the batch's time limit per part (`--time-limit`), and
+    /// its computation was stopped (`graspfn::cancel`).
+    Timeout,
 }
 
 /// A part that could not be answered, or a plan that could not be made.
@@ -156,6 +159,10 @@ pub struct Options {
     pub units: Option<String>,
     /// The gripper angle error both plans must tolerate, radians (`--angle-error`).
     pub angle_error: f64,
+    /// The longest one part may take (`--time-limit`): past it the part is stopped at
+    /// its next checkpoint and its record says `timeout`, so that one part never holds
+    /// up the run. `None`: no limit.
+    pub time_limit: Option<std::time::Duration>,
 }
 
 /// One part of a batch: the JSON line of `graspfn batch`.
@@ -316,11 +323,39 @@ impl Record {
     }
 }
 
+/// A caught panic's payload, unless it is the time limit's stop
+/// ([`graspfn::cancel::Cancelled`]), which goes on unwinding to the deadline that set it.
+fn passed_on(p: Box<dyn std::any::Any + Send>) -> Box<dyn std::any::Any + Send> {
+    if p.is::<graspfn::cancel::Cancelled>() {
+        std::panic::resume_unwind(p);
+    }
+    p
+}
+
 /// Reads, analyses, checks and plans one part file (both plans); whatever goes wrong,
 /// even a panic, is in the record.
 pub fn process(path: &str, opts: &Options) -> Record {
-    std::panic::catch_unwind(|| process_inner(path, opts))
-        .unwrap_or_else(|p| Record::unread(path, Failure::internal(path, p.as_ref())))
+    let run = || {
+        std::panic::catch_unwind(|| process_inner(path, opts)).unwrap_or_else(|p| {
+            Record::unread(path, Failure::internal(path, passed_on(p).as_ref()))
+        })
+    };
+    match opts.time_limit {
+        None => run(),
+        Some(limit) => graspfn::cancel::with_deadline(std::time::Instant::now() + limit, run)
+            .unwrap_or_else(|_| {
+                let f = Failure::new(
+                    FailureKind::Timeout,
+                    path,
+                    "",
+                    format!(
+                        "stopped after the time limit of {} s per part (--time-limit raises it)",
+                        limit.as_secs_f64()
+                    ),
+                );
+                Record::unread(path, f)
+            }),
+    }
 }
 
 fn process_inner(path: &str, opts: &Options) -> Record {
@@ -353,7 +388,7 @@ fn process_inner(path: &str, opts: &Options) -> Record {
     };
     let outcome = |kind| {
         let planned = std::panic::catch_unwind(|| plan(path, &checked, kind, opts.angle_error))
-            .unwrap_or_else(|p| Err(Failure::internal(path, p.as_ref())));
+            .unwrap_or_else(|p| Err(Failure::internal(path, passed_on(p).as_ref())));
         Some(match planned {
             Ok(p) => Outcome::Plan(Box::new(json::plan_report(&p))),
             Err(error) => Outcome::Refused { error },
@@ -375,7 +410,8 @@ pub struct Counts {
     pub planned: usize,
     /// Parts without a squeeze or a push-grasp plan (no plan exists).
     pub no_plan: usize,
-    /// Bad input: files that could not be read or analysed.
+    /// Bad input: files that could not be read or analysed (or not within the time
+    /// limit per part).
     pub bad_input: usize,
     /// Parts with a disagreement or an internal error (a bug: please report it).
     pub refused: usize,
@@ -387,7 +423,10 @@ impl Counts {
         self.parts += 1;
         match &r.error {
             None => self.analysed += 1,
-            Some(f) if f.kind == FailureKind::BadInput => self.bad_input += 1,
+            // A part past the time limit was not answered, as a bad file is not.
+            Some(f) if matches!(f.kind, FailureKind::BadInput | FailureKind::Timeout) => {
+                self.bad_input += 1
+            }
             Some(_) => self.refused += 1,
         }
         let fails: Vec<FailureKind> = r.failures().map(|f| f.kind).collect();

@@ -42,6 +42,11 @@ pub struct BatchArgs {
     /// --angle-error`).
     #[arg(long, value_name = "DEG", default_value_t = 0.0)]
     angle_error: f64,
+    /// The longest one part may take, seconds: past it the part is stopped and its record
+    /// says `timeout` (counted with the bad input), so that one part never holds up the
+    /// run; 0 for no limit.
+    #[arg(long, value_name = "SECONDS", default_value_t = 60.0)]
+    time_limit: f64,
 }
 
 fn create(path: &str) -> Result<Box<dyn Write>, String> {
@@ -131,7 +136,16 @@ pub fn run(args: BatchArgs) -> ExitCode {
     for w in &expanded.warnings {
         eprintln!("warning: {w}");
     }
-    let files = expanded.files;
+    // The results are not inputs (a second run in the same folder read its own output).
+    let same = |a: &str, b: &str| {
+        let canon = |p: &str| std::fs::canonicalize(p).unwrap_or_else(|_| p.into());
+        canon(a) == canon(b)
+    };
+    let files: Vec<String> = expanded
+        .files
+        .into_iter()
+        .filter(|f| !(same(f, &args.out) || args.csv.as_deref().is_some_and(|c| same(f, c))))
+        .collect();
     if files.is_empty() {
         return usage("error: no part file to read".into());
     }
@@ -143,9 +157,14 @@ pub fn run(args: BatchArgs) -> ExitCode {
         Ok(c) => c,
         Err(e) => return usage(e),
     };
+    if !(args.time_limit.is_finite() && args.time_limit >= 0.0) {
+        return usage("error: --time-limit must be a number of seconds, 0 or more".into());
+    }
     let opts = Options {
         units: args.units,
         angle_error: args.angle_error.to_radians(),
+        time_limit: (args.time_limit > 0.0)
+            .then(|| std::time::Duration::from_secs_f64(args.time_limit)),
     };
     let jobs = args.jobs.unwrap_or_else(graspfn_batch::default_jobs);
     let start = Instant::now();
@@ -166,7 +185,11 @@ pub fn run(args: BatchArgs) -> ExitCode {
             },
             |rec| {
                 counts.add(&rec);
-                writeln!(out, "{}", rec.to_json_line()).map_err(|e| (args.out.clone(), e))?;
+                // Each record flushed as it is written: a run stopped by hand keeps
+                // every part it finished.
+                writeln!(out, "{}", rec.to_json_line())
+                    .and_then(|()| out.flush())
+                    .map_err(|e| (args.out.clone(), e))?;
                 if let Some(c) = csv.as_mut() {
                     writeln!(c, "{}", graspfn_batch::csv::row(&rec)).map_err(csv_err)?;
                 }

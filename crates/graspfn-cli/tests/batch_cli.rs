@@ -176,3 +176,58 @@ fn globs_standard_output_and_usage() {
     let help = graspfn(&["batch", "--help"], None);
     assert!(String::from_utf8_lossy(&help.stdout).contains("Exit status: 0 every part was read"));
 }
+
+/// Points of a circle at jittered angles: a push-grasp plan of about a thousand actions
+/// that takes half a minute.
+fn slow_part() -> String {
+    let n = 128_000;
+    let mut seed = 0x2545_f491_4f6c_dd1du64;
+    let mut s = String::from("{\"name\": \"slow\", \"polygon\": [");
+    for k in 0..n {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        let jitter = ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 0.6;
+        let t = std::f64::consts::TAU * (k as f64 + jitter) / n as f64;
+        if k > 0 {
+            s.push(',');
+        }
+        s.push_str(&format!("[{:.9},{:.9}]", 100.0 * t.cos(), 100.0 * t.sin()));
+    }
+    s.push_str("]}");
+    s
+}
+
+#[test]
+fn a_slow_part_times_out_and_the_results_are_not_read_back() {
+    // Found in review: one slow file held the run with nothing written, and a second run
+    // in the same folder read its own results as a part.
+    let dir = temp_dir("slow");
+    std::fs::copy(root().join("examples/lshape.json"), dir.join("a.json")).unwrap();
+    std::fs::write(dir.join("b-slow.json"), slow_part()).unwrap();
+    let started = std::time::Instant::now();
+    for _ in 0..2 {
+        let out = run_in(
+            &dir,
+            &["batch", ".", "-o", "results.json", "--time-limit", "1"],
+            None,
+        );
+        assert_eq!(
+            out.status.code(),
+            Some(2),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let recs = lines(&dir.join("results.json"));
+        assert_eq!(recs.len(), 2, "{recs:?}");
+        assert!(
+            recs[0]["error"].is_null() && recs[0]["file"].as_str().unwrap().ends_with("a.json")
+        );
+        assert_eq!(recs[1]["error"]["kind"], "timeout", "{}", recs[1]);
+    }
+    assert!(
+        started.elapsed() < std::time::Duration::from_secs(20),
+        "{:?}",
+        started.elapsed()
+    );
+}

@@ -26,6 +26,8 @@ fn raise(py: Python<'_>, f: &Failure, file: &str) -> PyErr {
         FailureKind::NoPlan => "NoPlan",
         FailureKind::Disagreement => "Disagreement",
         FailureKind::Internal => "InternalError",
+        // Python sets no time limit; a stopped part would be an internal error.
+        FailureKind::Timeout => "InternalError",
     };
     let reason = f
         .message
@@ -1022,6 +1024,7 @@ fn batch<'py>(
     let opts = graspfn_batch::Options {
         units,
         angle_error: angle_error.to_radians(),
+        time_limit: None,
     };
     let jobs = jobs.unwrap_or_else(graspfn_batch::default_jobs);
     let mut lines: Vec<String> = Vec::with_capacity(total);

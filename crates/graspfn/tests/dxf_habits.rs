@@ -259,3 +259,15 @@ fn open_polylines_and_lone_arcs_are_skipped() {
     );
     let _ = rounded_rect;
 }
+
+#[test]
+fn inserts_that_would_place_billions_of_copies_are_refused() {
+    // A 2 KB file hung the reader: an array of 32767 × 32767 copies of a block of text,
+    // and blocks that insert the next ten times, fourteen deep (found in review).
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/bad");
+    for file in ["insert_array.dxf", "insert_fan.dxf"] {
+        let text = std::fs::read_to_string(dir.join(file)).unwrap();
+        let e = read(&text, &ReadOptions::default()).expect_err(file);
+        assert!(e.contains("places more than 1000000 copies"), "{file}: {e}");
+    }
+}

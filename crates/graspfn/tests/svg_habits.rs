@@ -365,3 +365,24 @@ fn a_join_tolerance_that_is_not_a_length_is_refused() {
         "--join-tolerance: -1 is not a positive length"
     );
 }
+
+#[test]
+fn hidden_elements_and_switch_alternatives_are_not_read() {
+    // Found in review: a hidden square inside the part became a hole (area 6000), and
+    // both alternatives of a <switch> were read.
+    let hidden = ok(
+        r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100"><rect x="10" y="10" width="80" height="80"/><rect visibility="hidden" x="30" y="30" width="20" height="20"/></svg>"#,
+    );
+    assert!((area(&hidden) - 6400.0).abs() < 1e-9, "{}", area(&hidden));
+    assert!(warned(&hidden, "hidden by visibility"));
+    // Inherited, and a child may be visible again.
+    let again = ok(
+        r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100"><g visibility="hidden"><rect x="10" y="10" width="80" height="80"/><rect visibility="visible" x="30" y="30" width="20" height="20"/></g></svg>"#,
+    );
+    assert!((area(&again) - 400.0).abs() < 1e-9, "{}", area(&again));
+    let switch = ok(
+        r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100"><switch><rect x="10" y="10" width="80" height="80"/><rect x="30" y="30" width="20" height="20"/></switch></svg>"#,
+    );
+    assert!((area(&switch) - 6400.0).abs() < 1e-9, "{}", area(&switch));
+    assert!(warned(&switch, "only the first child of a <switch>"));
+}

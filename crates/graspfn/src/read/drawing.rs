@@ -416,6 +416,7 @@ pub fn assemble(
     let mut holes: Vec<usize> = Vec::new();
     let mut islands = Vec::new();
     for &i in &inner {
+        crate::cancel::checkpoint();
         if holes
             .iter()
             .any(|&h| outlines[h].locate(&outlines[i]) == Where::Inside)

@@ -22,6 +22,19 @@ use std::collections::HashMap;
 /// How deep blocks may nest.
 pub const DEPTH: usize = 16;
 
+/// How many copies of entities the inserts of one drawing may place (every copy of an
+/// array, every entity of each, through nested blocks), whether they make arcs or not.
+pub const PLACE_LIMIT: usize = 1_000_000;
+
+/// What the inserts have placed so far.
+#[derive(Clone, Copy, Debug, Default)]
+struct Count {
+    /// Arcs made.
+    arcs: usize,
+    /// Copies of entities placed.
+    placed: usize,
+}
+
 /// The drawing's blocks by name.
 pub struct Blocks<'d> {
     by_name: HashMap<String, &'d Block>,
@@ -47,7 +60,7 @@ impl<'d> Blocks<'d> {
         warnings: &mut Vec<String>,
     ) -> Result<Vec<Piece>, PartError> {
         let mut out = Vec::new();
-        let mut count = 0;
+        let mut count = Count::default();
         self.place(i, name, Affine::IDENTITY, 0, &mut out, &mut count, warnings)?;
         Ok(out)
     }
@@ -60,7 +73,7 @@ impl<'d> Blocks<'d> {
         outer: Affine,
         depth: usize,
         out: &mut Vec<Piece>,
-        count: &mut usize,
+        count: &mut Count,
         warnings: &mut Vec<String>,
     ) -> Result<(), PartError> {
         if depth >= DEPTH {
@@ -110,17 +123,30 @@ impl<'d> Blocks<'d> {
                 "a scale factor is 0: the block would be drawn flat",
             ));
         }
-        let (cols, rows) = (i.column_count.max(1), i.row_count.max(1));
+        // In usize: a 200 × 200 array overflowed the i16 of the file's counts.
+        let (cols, rows) = (i.column_count.max(1) as usize, i.row_count.max(1) as usize);
         let base = Affine::translate((-block.base_point.x, -block.base_point.y));
         let scale = Affine::scale_non_uniform(i.x_scale_factor, i.y_scale_factor);
         let turn = Affine::translate((i.location.x, i.location.y))
             * Affine::rotate(i.rotation.to_radians());
         for r in 0..rows {
             for c in 0..cols {
-                let offset = Affine::translate((
-                    f64::from(c) * i.column_spacing,
-                    f64::from(r) * i.row_spacing,
-                ));
+                // Every copy and every entity placed counts, arcs or not (an array of
+                // a block of text placed 10⁹ copies before).
+                count.placed += 1 + block.entities.len();
+                if count.placed > PLACE_LIMIT {
+                    return Err(PartError::new(
+                        name,
+                        format!(
+                            "the insert places more than {PLACE_LIMIT} copies of entities \
+                             (block '{}', an array of {cols} × {rows}, nested inserts): \
+                             more than a part drawing holds",
+                            block.name
+                        ),
+                    ));
+                }
+                let offset =
+                    Affine::translate((c as f64 * i.column_spacing, r as f64 * i.row_spacing));
                 let m = outer * e * turn * offset * scale * base;
                 let copy = if cols * rows > 1 {
                     format!("{name} (copy {} of the array)", r * cols + c + 1)
@@ -151,8 +177,8 @@ impl<'d> Blocks<'d> {
                                 })
                         })
                         .collect();
-                    *count += curves.len();
-                    if *count > ARC_LIMIT {
+                    count.arcs += curves.len();
+                    if count.arcs > ARC_LIMIT {
                         return Err(PartError::new(
                             name,
                             format!("the drawing has more than {ARC_LIMIT} arcs, the limit"),

@@ -442,6 +442,10 @@ fn transform_of(doc: &Document, n: Node) -> Result<Affine, PartError> {
     Ok(m)
 }
 
+/// An element still to walk: its node, transform, depth, inherited fill and stroke, and
+/// whether it is visible.
+type Walked<'a, 'i> = (Node<'a, 'i>, Affine, usize, (Fill, Fill), bool);
+
 /// Walks the drawn elements with their transforms, depth first, without recursion.
 fn walk(
     doc: &Document,
@@ -454,11 +458,18 @@ fn walk(
         style::paint(sheet, root, "fill", Fill::Paint),
         style::paint(sheet, root, "stroke", Fill::None),
     );
-    let mut stack: Vec<(Node, Affine, usize, (Fill, Fill))> =
-        vec![(root, flip * transform_of(doc, root)?, 0, root_paint)];
+    let root_visible = style::visible(sheet, root, true);
+    let mut stack: Vec<Walked> = vec![(
+        root,
+        flip * transform_of(doc, root)?,
+        0,
+        root_paint,
+        root_visible,
+    )];
     let mut skipped_use = Vec::new();
+    let mut warnings_switch = Vec::new();
     let mut invisible = Vec::new();
-    while let Some((node, ctm, depth, (fill, stroke))) = stack.pop() {
+    while let Some((node, ctm, depth, (fill, stroke), visible)) = stack.pop() {
         if depth > DEPTH_LIMIT {
             return Err(PartError::new(
                 name_of(doc, node),
@@ -466,18 +477,34 @@ fn walk(
             ));
         }
         let mut children: Vec<Node> = node.children().filter(is_svg).collect();
+        if node.tag_name().name() == "switch" && children.len() > 1 {
+            // A renderer draws the first child whose conditions hold; graspfn does not
+            // judge conditions, so it reads the first and says so.
+            warnings_switch.push(name_of(doc, node));
+            children.truncate(1);
+        }
         children.reverse();
         for c in children {
             let tag = c.tag_name().name();
             if NOT_DRAWN.contains(&tag) || style::hidden(sheet, c) {
                 continue;
             }
-            let fill = style::paint(sheet, c, "fill", fill);
-            let stroke = style::paint(sheet, c, "stroke", stroke);
+            // `visibility: hidden` draws nothing, inherited, though a child may be
+            // visible again: an invisible element is read as unpainted.
+            let visible = style::visible(sheet, c, visible);
+            let painted = (
+                style::paint(sheet, c, "fill", fill),
+                style::paint(sheet, c, "stroke", stroke),
+            );
+            let (fill, stroke) = if visible {
+                painted
+            } else {
+                (Fill::None, Fill::None)
+            };
             match tag {
                 "g" | "a" | "switch" => {
                     let m = ctm * transform_of(doc, c)?;
-                    stack.push((c, m, depth + 1, (fill, stroke)));
+                    stack.push((c, m, depth + 1, painted, visible));
                 }
                 "svg" => {
                     return Err(PartError::new(
@@ -503,7 +530,7 @@ fn walk(
     if !invisible.is_empty() {
         let names: Vec<&str> = invisible.iter().map(String::as_str).collect();
         found.warnings.push(format!(
-            "neither filled nor stroked, so not drawn and not read: {}",
+            "neither filled nor stroked (or hidden by visibility), so not drawn and not read: {}",
             drawing::list_at_most(&names, 5, ", ")
         ));
     }
@@ -511,6 +538,12 @@ fn walk(
         found.warnings.push(format!(
             "<use> elements are not followed, so not read: {}",
             skipped_use.join(", ")
+        ));
+    }
+    if !warnings_switch.is_empty() {
+        found.warnings.push(format!(
+            "only the first child of a <switch> is read (its conditions are not judged): {}",
+            warnings_switch.join(", ")
         ));
     }
     Ok(())

@@ -59,6 +59,16 @@ pub fn paint(sheet: &StyleSheet, n: Node, property: &str, parent: Fill) -> Fill 
     }
 }
 
+/// Whether `n` is visible: `visibility` is inherited (`parent`), `hidden` and `collapse`
+/// draw nothing, `visible` draws again.
+pub fn visible(sheet: &StyleSheet, n: Node, parent: bool) -> bool {
+    match declared(sheet, n, "visibility") {
+        Some(v) if v.eq_ignore_ascii_case("hidden") || v.eq_ignore_ascii_case("collapse") => false,
+        Some(v) if v.eq_ignore_ascii_case("visible") => true,
+        _ => parent,
+    }
+}
+
 /// Whether `n` is not drawn (`display: none`).
 pub fn hidden(sheet: &StyleSheet, n: Node) -> bool {
     declared(sheet, n, "display").is_some_and(|v| v.eq_ignore_ascii_case("none"))
