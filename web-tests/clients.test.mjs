@@ -174,8 +174,13 @@ except Exception as e:
   }
   const rssEnd = rssKiB(server.pid);
   check('soak: 2000 requests, each answered as it should be', wrong.length === 0, wrong.slice(0, 5).join('; ') + ` (${wrong.length} wrong)`);
-  check(`soak: resident memory ${rssEnd} KiB at the end, within 20% of ${rss100} KiB after the first 100`,
-    rssEnd <= 1.2 * rss100, `${rssEnd} vs ${rss100}`);
+  // Within 20%, or 4 MiB where 20% is less: at a baseline of about 11 MB, which requests
+  // happen to be in flight when a malloc arena grows moves the quiet figure by a few MB
+  // (measured 9.8 to 14.5 MB at the end over runs); a leak of the kind this guards
+  // against grew by 1.4 GB.
+  const allowed = Math.max(1.2 * rss100, rss100 + 4096);
+  check(`soak: resident memory ${rssEnd} KiB at the end, within 20% (or 4 MiB) of ${rss100} KiB after the first 100`,
+    rssEnd <= allowed, `${rssEnd} vs ${rss100}`);
   console.log(`clients test: soak took ${((Date.now() - t0) / 1000).toFixed(1)} s`);
 }
 

@@ -397,7 +397,7 @@ fn run(cli: Cli) -> ExitCode {
                 Err(graspfn::verify::Refusal::NoPlan(e)) => {
                     eprintln!("graspfn: {part}: {e}");
                     if com_error > 0.0 && kind == PlanKind::PushGrasp {
-                        match graspfn::plan::com::largest_com_error(&a, angle_error.to_radians()) {
+                        match a.largest_com_error(angle_error.to_radians()) {
                             Some(top) => eprintln!(
                                 "graspfn: {part}: the largest center-of-mass error a push-grasp plan tolerates{} is {top:.6}",
                                 if angle_error > 0.0 { format!(" with ±{angle_error}° of angle error") } else { String::new() }

@@ -44,9 +44,9 @@ fn robust(c: &mut Criterion) {
     let pts = random_polygon(0, 1000, 5);
     let part = Part::new("p", None, LoopInput::Polygon(pts), vec![], None).unwrap();
     let a = analyze(&part).unwrap();
-    let rho = 0.5 * graspfn::plan::com::largest_com_error(&a, 0.0).unwrap();
+    let rho = 0.5 * a.largest_com_error(0.0).unwrap();
     c.bench_function("plan_for_com, random 1000-gon", |b| {
-        b.iter(|| graspfn::plan::com::plan_for_com(black_box(&a), rho, 0.0).unwrap())
+        b.iter(|| graspfn::plan::com::plan_for_com(black_box(&a).com_part(), rho, 0.0).unwrap())
     });
     let checked = graspfn::verify::check(&part, &a).unwrap();
     let mut g = c.benchmark_group("verified");

@@ -235,7 +235,7 @@ impl Analysis {
     /// envelope of the class ([`plan::com::plan_for_com`], polygons only).
     pub fn plan_for_class(&self, kind: PlanKind, eps: f64, rho: f64) -> Result<Plan, NoPlan> {
         match kind {
-            PlanKind::PushGrasp if rho > 0.0 => plan::com::plan_for_com(self, rho, eps),
+            PlanKind::PushGrasp if rho > 0.0 => plan::com::plan_for_com(self.com_part(), rho, eps),
             _ => {
                 let mut p = self.plan_for(kind, eps)?;
                 if kind == PlanKind::Squeeze {
@@ -244,6 +244,22 @@ impl Analysis {
                 Ok(p)
             }
         }
+    }
+
+    /// What the center-of-mass planner takes of this analysis ([`plan::com`]).
+    pub fn com_part(&self) -> plan::com::ComPart<'_> {
+        plan::com::ComPart {
+            hull: &self.hull,
+            center_of_mass: self.center_of_mass,
+            squeeze: &self.squeeze,
+            push_grasp_symmetry: self.push_grasp.symmetry,
+        }
+    }
+
+    /// The largest center-of-mass error a push-grasp plan tolerates under gripper angle
+    /// errors of `±eps` ([`plan::com::largest_com_error`]).
+    pub fn largest_com_error(&self, eps: f64) -> Option<f64> {
+        plan::com::largest_com_error(self.com_part(), eps)
     }
 
     /// `d(θ)` (θ in radians).

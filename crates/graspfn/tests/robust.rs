@@ -212,20 +212,23 @@ fn push_grasp_plans_for_a_center_of_mass_in_a_disc_hold_for_ten_thousand_members
         let plain = graspfn::plan::plan(a.transfer(PlanKind::PushGrasp)).unwrap();
         if plain.symmetry < TAU - 1e-9 {
             // Symmetric parts: the planner orients modulo the full turn only; refused.
-            assert!(plan_for_com(&a, 1e-3 * size, 0.0).is_err(), "{name}");
+            assert!(
+                plan_for_com(a.com_part(), 1e-3 * size, 0.0).is_err(),
+                "{name}"
+            );
             continue;
         }
         asymmetric += 1;
         // No error at all: as long as today's plan, or longer where the center of mass
         // projects onto a vertex (the L-shape's), whose padded band the envelope must
         // count as a possible rest.
-        let zero = plan_for_com(&a, 0.0, 0.0).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let zero = plan_for_com(a.com_part(), 0.0, 0.0).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(zero.actions.len() >= plain.actions.len(), "{name}");
         equal += usize::from(zero.actions.len() == plain.actions.len());
         let mut rng = Rng(99);
         for (rho_rel, eps) in [(1e-3, 0.0), (1e-2, 0.0), (3e-2, 0.2 * DEG)] {
             let rho = rho_rel * size;
-            let Ok(plan) = plan_for_com(&a, rho, eps) else {
+            let Ok(plan) = plan_for_com(a.com_part(), rho, eps) else {
                 continue;
             };
             assert!(plan.margin >= eps);
@@ -268,12 +271,11 @@ fn push_grasp_plans_for_a_center_of_mass_in_a_disc_hold_for_ten_thousand_members
 
 #[test]
 fn class_plans_are_verified_on_members_and_refused_where_they_cannot_be() {
-    use graspfn::plan::com::largest_com_error;
     let pts = random_polygon(1, 9, 3);
     let part = polygon(&pts);
     let a = analyze(&part).unwrap();
     let checked = graspfn::verify::check(&part, &a).unwrap();
-    let top = largest_com_error(&a, 0.0).unwrap();
+    let top = a.largest_com_error(0.0).unwrap();
     assert!(top > 0.0);
     let plan = checked
         .plan_for_class(PlanKind::PushGrasp, 0.1 * DEG, 0.5 * top)

@@ -29,11 +29,27 @@
 //! of the real outcomes (exact where bands do not chain), so a shorter plan may exist.
 //! Bands are widened by [`BAND_PAD`] against rounding. Curved parts are refused.
 
-use crate::analysis::Analysis;
 use crate::error::NoPlan;
 use crate::geom::{wrap, Point, HALF_TURN, TURN};
+use crate::hull::Hull;
 use crate::plan::goldberg::{Plan, PlanKind, Stage, STRICT};
 use crate::plan::propagate::FINAL_TOL;
+use crate::transfer::Transfer;
+
+/// What the planner takes of a part's analysis (`Analysis::com_part`): its hull and
+/// center of mass (in the file's units), its squeeze function, and its push-grasp
+/// function's symmetry.
+#[derive(Clone, Copy, Debug)]
+pub struct ComPart<'a> {
+    /// The convex hull.
+    pub hull: &'a Hull,
+    /// The nominal center of mass.
+    pub center_of_mass: Point,
+    /// The squeeze function, which does not depend on the center of mass.
+    pub squeeze: &'a Transfer,
+    /// The symmetry period of the push-grasp function.
+    pub push_grasp_symmetry: f64,
+}
 
 /// Bands are widened by this on each side (radians), against the rounding of `asin`.
 pub const BAND_PAD: f64 = 1e-9;
@@ -152,8 +168,8 @@ fn stretches(vertices: &[Point], breaks: &[f64], c: Point, rho: f64) -> Vec<Stre
 impl Envelope {
     /// The push-grasp envelope of a polygon's analysis for centers within `rho` of its
     /// center of mass; `None` for a curved part.
-    pub fn of(a: &Analysis, rho: f64) -> Option<Envelope> {
-        let hull = &a.hull;
+    pub fn of(a: ComPart, rho: f64) -> Option<Envelope> {
+        let hull = a.hull;
         if hull
             .edges
             .iter()
@@ -325,13 +341,13 @@ fn widest(env: &Envelope, limit: f64, cap: f64, zero: bool) -> Option<(f64, f64)
 /// The shortest push-grasp plan for a polygon whose center of mass is anywhere within
 /// `rho` of the nominal one, with every action's gripper angle off by up to `±eps`
 /// (see the module). Oriented modulo the full turn.
-pub fn plan_for_com(a: &Analysis, rho: f64, eps: f64) -> Result<Plan, NoPlan> {
+pub fn plan_for_com(a: ComPart, rho: f64, eps: f64) -> Result<Plan, NoPlan> {
     let env = Envelope::of(a, rho).ok_or_else(|| NoPlan {
         reason: "plans for a center-of-mass error are certified for polygons only".into(),
     })?;
     let t = TURN;
     // The disc of centers must stay inside the hull, where every r_c is positive.
-    let hull = &a.hull;
+    let hull = a.hull;
     let n = hull.vertices.len();
     let inside = (0..n)
         .map(|i| {
@@ -347,7 +363,7 @@ pub fn plan_for_com(a: &Analysis, rho: f64, eps: f64) -> Result<Plan, NoPlan> {
             ),
         });
     }
-    if a.push_grasp.symmetry < TURN - 1e-9 {
+    if a.push_grasp_symmetry < TURN - 1e-9 {
         return Err(NoPlan {
             reason: "plans for a center-of-mass error orient modulo the full turn: a part with \
                      a rotational symmetry is refused"
@@ -475,7 +491,7 @@ fn com_margin(env: &Envelope, actions: &[f64]) -> f64 {
 /// The largest center-of-mass error (the part's units) for which [`plan_for_com`] finds
 /// a plan under gripper angle errors of `±eps`, to `1e-6` of it by bisection (a plan
 /// for a disc holds for every smaller disc); `None` if there is none even for `0`.
-pub fn largest_com_error(a: &Analysis, eps: f64) -> Option<f64> {
+pub fn largest_com_error(a: ComPart, eps: f64) -> Option<f64> {
     plan_for_com(a, 0.0, eps).ok()?;
     let size = a
         .hull

@@ -84,7 +84,7 @@ pub struct Plan {
     /// is at least this.
     pub angle_error: f64,
     /// The center-of-mass error the plan was made for
-    /// ([`plan_for_com`](crate::plan::com::plan_for_com)): it holds for every center of
+    /// (`plan::com::plan_for_com`): it holds for every center of
     /// mass within this distance of the nominal one (the part's units; 0 for the nominal
     /// center only).
     pub com_error: f64,

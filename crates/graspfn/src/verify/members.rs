@@ -1,8 +1,8 @@
 //! A plan made for a center of mass anywhere in a disc, checked on members of the class:
 //! the part with its center of mass moved to points of the disc (its rim at 16 angles,
 //! half its radius at 8, and the nominal center), each analysed from scratch, checked
-//! against the part ([`crate::verify::check`]) and the plan simulated on it
-//! ([`crate::verify::simulate`]). The envelope the plan was made on
+//! against the part (`verify::check_analysis`) and the plan simulated on it
+//! (`verify::check_plan`), both handed in by the caller. The envelope the plan was made on
 //! ([`crate::plan::com`]) plays no part here.
 
 use crate::analysis::analyze;
@@ -24,8 +24,16 @@ pub fn centers(c: Point, rho: f64) -> Vec<Point> {
     out
 }
 
-/// Simulates `plan` on the part with each center of [`centers`] about `c`.
-pub fn check_members(part: &Part, c: Point, plan: &Plan, rho: f64) -> Result<usize, Disagreement> {
+/// Simulates `plan` on the part with each center of [`centers`] about `c`: `check`
+/// checks a member's analysis against it, `simulate` runs the plan on it.
+pub fn check_members(
+    part: &Part,
+    c: Point,
+    plan: &Plan,
+    rho: f64,
+    check: impl Fn(&Part, &crate::analysis::Analysis) -> Result<(), Disagreement>,
+    simulate: impl Fn(&crate::analysis::Analysis, &Plan) -> Result<usize, Disagreement>,
+) -> Result<usize, Disagreement> {
     let mut runs = 0;
     for m in centers(c, rho) {
         let mut member = part.clone();
@@ -36,8 +44,8 @@ pub fn check_members(part: &Part, c: Point, plan: &Plan, rho: f64) -> Result<usi
                 m.x, m.y
             ))
         })?;
-        crate::verify::check(&member, &a)?;
-        runs += crate::verify::check_plan(&a, plan).map_err(|d| {
+        check(&member, &a)?;
+        runs += simulate(&a, plan).map_err(|d| {
             Disagreement(format!(
                 "with its center of mass at ({}, {}), within {rho} of the nominal one: {}",
                 m.x, m.y, d.0

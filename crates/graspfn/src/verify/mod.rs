@@ -115,7 +115,14 @@ impl Checked<'_> {
         let mut plan = self.analysis.plan_for_class(kind, eps, rho)?;
         check_plan(self.analysis, &plan)?;
         if rho > 0.0 && kind == PlanKind::PushGrasp {
-            members::check_members(self.part, self.analysis.center_of_mass, &plan, rho)?;
+            members::check_members(
+                self.part,
+                self.analysis.center_of_mass,
+                &plan,
+                rho,
+                |p, a| check_analysis(p, a).map(|_| ()),
+                check_plan,
+            )?;
         }
         plan.verified = plan.propagated;
         Ok(plan)

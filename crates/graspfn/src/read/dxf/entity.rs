@@ -13,39 +13,7 @@ use dxf::entities::{Entity, EntityType};
 use kurbo::Affine;
 use std::f64::consts::TAU;
 
-/// The most vertices, control points or knots of one entity.
-pub const ENTITY_LIMIT: usize = 1_000_000;
-
-/// An entity's geometry: closed by its own construction (a `CIRCLE`, a closed polyline,
-/// a whole ellipse), or a piece to be joined with others, or with itself where its ends
-/// meet (a spline or an open polyline drawn round to its start).
-pub struct Piece {
-    /// The arcs, each starting where the previous ends.
-    pub curves: Vec<Curve>,
-    /// Closed by construction, exactly.
-    pub closed: bool,
-    /// The entity's name (`LINE 1F`, `ARC at line 120`).
-    pub name: String,
-}
-
-impl Piece {
-    /// A piece of the given curves, `None` where every one was degenerate.
-    pub fn new(name: &str, curves: Vec<Curve>, closed: bool) -> Option<Piece> {
-        (!curves.is_empty()).then(|| Piece {
-            curves,
-            closed,
-            name: name.to_string(),
-        })
-    }
-    /// The start point.
-    pub fn start(&self) -> Point {
-        self.curves[0].arc.start()
-    }
-    /// The end point.
-    pub fn end(&self) -> Point {
-        self.curves[self.curves.len() - 1].arc.end()
-    }
-}
+pub use super::piece::{finite, Piece, ENTITY_LIMIT};
 
 /// The DXF name of an entity's type (`LWPOLYLINE`), as the file writes it after `0`.
 pub fn dxf_type(e: &EntityType) -> String {
@@ -106,15 +74,6 @@ fn ocs(n: &dxf::Vector) -> Option<Affine> {
 
 fn p2(p: &dxf::Point) -> Point {
     Point::new(p.x, p.y)
-}
-
-/// Refuses numbers that are not finite, naming the entity.
-pub fn finite(name: &str, xs: &[f64]) -> Result<(), PartError> {
-    if xs.iter().all(|x| x.is_finite()) {
-        Ok(())
-    } else {
-        Err(PartError::new(name, "a number is not finite"))
-    }
 }
 
 /// A circular arc from `a` to `b` with the polyline bulge `tan(θ/4)` (θ the included

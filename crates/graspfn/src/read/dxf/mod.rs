@@ -15,6 +15,7 @@ mod entity;
 mod header;
 mod insert;
 mod join;
+mod piece;
 mod spline;
 mod syntax;
 

@@ -3,7 +3,7 @@
 //! spline given by fit points alone is refused: its curve is the CAD program's fitting,
 //! which the file does not state.
 
-use super::entity::{finite, Piece, ENTITY_LIMIT};
+use super::piece::{finite, Piece, ENTITY_LIMIT};
 use crate::curve::arc::{Arc, RationalBezier, MAX_DEGREE};
 use crate::error::PartError;
 use crate::read::drawing::{is_degenerate, Curve};

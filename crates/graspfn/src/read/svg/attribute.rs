@@ -89,7 +89,7 @@ pub fn position(text: &str, pos: usize) -> (usize, usize) {
 }
 
 #[cfg(test)]
-mod position_tests {
+mod tests {
     use super::position;
 
     #[test]
