@@ -323,7 +323,7 @@ fn class_plans_are_verified_on_members_and_refused_where_they_cannot_be() {
 /// simulation of random members (and the ±a patterns) breaks it.
 /// `cargo test --release -p graspfn --test robust -- --ignored --nocapture`
 #[test]
-#[ignore]
+#[ignore = "prints the note's table of certified against empirical tolerances (a minute); run with --ignored --nocapture"]
 fn certified_against_empirical_tolerances() {
     for (name, pts) in parts() {
         let part = polygon(&pts);

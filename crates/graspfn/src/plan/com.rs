@@ -32,7 +32,7 @@
 use crate::error::NoPlan;
 use crate::geom::{wrap, Point, HALF_TURN, TURN};
 use crate::hull::Hull;
-use crate::plan::goldberg::{Plan, PlanKind, Stage, STRICT};
+use crate::plan::goldberg::{place_forwards, Plan, PlanKind, STRICT};
 use crate::plan::propagate::FINAL_TOL;
 use crate::transfer::Transfer;
 
@@ -407,28 +407,8 @@ pub fn plan_for_com(a: ComPart, rho: f64, eps: f64) -> Result<Plan, NoPlan> {
         }
     }
     // Forwards, as Goldberg's: each image centred in the next interval.
-    let first_in = (0.0, t);
-    let mut image = whole_iv;
-    let mut action = 0.0;
-    let mut stages = vec![Stage {
-        action,
-        interval: first_in,
-        input: first_in,
-        output: image,
-    }];
-    for &(a0, b0) in intervals.iter().rev() {
-        let shift = 0.5 * (a0 + b0) - 0.5 * (image.0 + image.1);
-        action += shift;
-        let input = (image.0 + shift, image.1 + shift);
-        let output = env.image(input.0, input.1);
-        stages.push(Stage {
-            action,
-            interval: (a0, b0),
-            input,
-            output,
-        });
-        image = output;
-    }
+    let stages = place_forwards(((0.0, t), whole_iv), &intervals, |x, y| env.image(x, y));
+    let image = stages[stages.len() - 1].output;
     let actions: Vec<f64> = stages.iter().map(|s| wrap(s.action, t)).collect();
     let margin = com_margin(&env, &actions);
     let ok = propagate(&env, &actions, 0.0).is_some();

@@ -193,31 +193,15 @@ pub fn plan_for(f: &Transfer, eps: f64) -> Result<Plan, NoPlan> {
     }
 
     // Forwards: the first action at 0 takes the whole circle.
-    let mut stages = Vec::with_capacity(intervals.len());
     let first_in = (cut.at, cut.at + t);
-    let mut image = (cut.right, cut.left + t);
-    let mut action = 0.0;
-    stages.push(Stage {
-        action,
-        interval: first_in,
-        input: first_in,
-        output: image,
-    });
-    if step.width() < t - STRICT {
-        for &(a, b) in intervals.iter().rev() {
-            let shift = 0.5 * (a + b) - 0.5 * (image.0 + image.1);
-            action += shift;
-            let input = (image.0 + shift, image.1 + shift);
-            let output = (f.eval(input.0), f.eval(input.1));
-            stages.push(Stage {
-                action,
-                interval: (a, b),
-                input,
-                output,
-            });
-            image = output;
-        }
-    }
+    let first = (first_in, (cut.right, cut.left + t));
+    let chain = if step.width() < t - STRICT {
+        &intervals[..]
+    } else {
+        &[]
+    };
+    let stages = place_forwards(first, chain, |a, b| (f.eval(a), f.eval(b)));
+    let image = stages[stages.len() - 1].output;
     // Actions in [0, period): [0°, 180°) for squeezes (the jaws are symmetric),
     // [0°, 360°) for push-grasps.
     let actions: Vec<f64> = stages
@@ -255,6 +239,40 @@ pub fn plan_for(f: &Transfer, eps: f64) -> Result<Plan, NoPlan> {
         verified: false,
         stages,
     })
+}
+
+/// The stages set forwards: the first action at 0 meets `first.0` (the whole circle)
+/// and gives the image `first.1`; each next action (the `chain`, last action first)
+/// turns the gripper so that the last image lies centred in its interval, and `image_of`
+/// gives what that interval's input becomes.
+pub fn place_forwards(
+    first: ((f64, f64), (f64, f64)),
+    chain: &[(f64, f64)],
+    image_of: impl Fn(f64, f64) -> (f64, f64),
+) -> Vec<Stage> {
+    let (first_in, mut image) = first;
+    let mut action = 0.0;
+    let mut stages = Vec::with_capacity(chain.len() + 1);
+    stages.push(Stage {
+        action,
+        interval: first_in,
+        input: first_in,
+        output: image,
+    });
+    for &(a, b) in chain.iter().rev() {
+        let shift = 0.5 * (a + b) - 0.5 * (image.0 + image.1);
+        action += shift;
+        let input = (image.0 + shift, image.1 + shift);
+        let output = image_of(input.0, input.1);
+        stages.push(Stage {
+            action,
+            interval: (a, b),
+            input,
+            output,
+        });
+        image = output;
+    }
+    stages
 }
 
 fn width(iv: (f64, f64)) -> f64 {
