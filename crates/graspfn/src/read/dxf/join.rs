@@ -269,13 +269,18 @@ fn movable(a: &Arc) -> bool {
     !matches!(a, Arc::Circular(_))
 }
 
-/// Moves the end of a circular arc along its circle to the angle of `p`, where that is
-/// a move of at most about `gap` (else leaves it).
+/// Moves the end of a circular arc along its circle to the angle of `p`, where the end
+/// moves by no more than `gap` (the chord `2r·|sin(δ/2)|`) and the arc keeps its
+/// direction (else leaves it, and the caller bridges the gap with a segment). It
+/// accepted a turn of twice the gap along the arc, and a sweep that changed sign, which
+/// doubled a short arc back on itself (found in review).
 fn turn_end_toward(c: &mut CircularArc, p: Point, gap: f64) {
     let end = c.start + c.sweep;
     let delta = ((p - c.center).atan2() - end + PI).rem_euclid(TAU) - PI;
-    if (delta * c.radius).abs() <= 2.0 * gap && (c.sweep + delta).abs() <= TAU {
-        c.sweep += delta;
+    let chord = 2.0 * c.radius * (0.5 * delta).sin().abs();
+    let swept = c.sweep + delta;
+    if chord <= gap && swept != 0.0 && swept.signum() == c.sweep.signum() && swept.abs() <= TAU {
+        c.sweep = swept;
     }
 }
 
@@ -350,4 +355,32 @@ fn close(pieces: Vec<(Piece, bool)>, tol: &JoinTolerance, joined: &mut Joined) -
         format!("the loop of {}", list(&names))
     };
     Outline::new(name, out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_arc_end_turns_by_no_more_than_the_gap_and_never_back() {
+        let arc = CircularArc {
+            center: Point::new(0.0, 0.0),
+            radius: 1.0,
+            start: 0.0,
+            sweep: 0.1,
+        };
+        let at = |t: f64| Point::new(t.cos(), t.sin());
+        // A chord of 0.05 is more than a gap of 0.03: left as it is.
+        let mut c = arc;
+        turn_end_toward(&mut c, at(0.15), 0.03);
+        assert_eq!(c, arc);
+        // Within the gap: turned onto the point.
+        let mut c = arc;
+        turn_end_toward(&mut c, at(0.12), 0.03);
+        assert!((c.sweep - 0.12).abs() < 1e-12);
+        // A turn that would reverse the arc: left, however wide the gap.
+        let mut c = arc;
+        turn_end_toward(&mut c, at(-0.05), 1.0);
+        assert_eq!(c, arc);
+    }
 }
