@@ -3,9 +3,13 @@
 //! one bad file never stopping the run, the CSV summary, the exit status.
 
 mod common;
+// The same slow part as the server's time-limit tests.
+#[path = "../../graspfn-web/tests/common/slow.rs"]
+mod slow;
 
 use common::{graspfn, json, root, run_in};
 use serde_json::Value;
+use slow::slow_part;
 use std::path::PathBuf;
 
 fn temp_dir(name: &str) -> PathBuf {
@@ -175,27 +179,6 @@ fn globs_standard_output_and_usage() {
         .starts_with("error: /nonexistent/dir/r.jsonl: cannot be written"));
     let help = graspfn(&["batch", "--help"], None);
     assert!(String::from_utf8_lossy(&help.stdout).contains("Exit status: 0 every part was read"));
-}
-
-/// Points of a circle at jittered angles: a push-grasp plan of about a thousand actions
-/// that takes half a minute.
-fn slow_part() -> String {
-    let n = 128_000;
-    let mut seed = 0x2545_f491_4f6c_dd1du64;
-    let mut s = String::from("{\"name\": \"slow\", \"polygon\": [");
-    for k in 0..n {
-        seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        let jitter = ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 0.6;
-        let t = std::f64::consts::TAU * (k as f64 + jitter) / n as f64;
-        if k > 0 {
-            s.push(',');
-        }
-        s.push_str(&format!("[{:.9},{:.9}]", 100.0 * t.cos(), 100.0 * t.sin()));
-    }
-    s.push_str("]}");
-    s
 }
 
 #[test]

@@ -2,6 +2,10 @@
 
 #![allow(dead_code)]
 
+mod slow;
+#[allow(unused_imports)] // not every test crate that shares this module uses it
+pub use slow::slow_part;
+
 use graspfn_web::{listen, router, Config};
 use std::net::SocketAddr;
 use tokio::io::{AsyncReadExt, AsyncWriteExt};
@@ -50,27 +54,6 @@ pub async fn http(addr: SocketAddr, path: &str, body: &[u8]) -> (u16, Vec<u8>) {
     let mut out = Vec::new();
     let _ = s.read_to_end(&mut out).await;
     parse(&out)
-}
-
-/// Points of a circle at jittered angles, as a JSON part: no symmetry, and a push-grasp
-/// plan of about a thousand actions that takes this machine half a minute.
-pub fn slow_part() -> Vec<u8> {
-    let n = 128_000;
-    let mut seed = 0x2545_f491_4f6c_dd1du64;
-    let mut s = String::from("{\"name\": \"slow\", \"polygon\": [");
-    for k in 0..n {
-        seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        let jitter = ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 0.6;
-        let t = std::f64::consts::TAU * (k as f64 + jitter) / n as f64;
-        if k > 0 {
-            s.push(',');
-        }
-        s.push_str(&format!("[{:.9},{:.9}]", 100.0 * t.cos(), 100.0 * t.sin()));
-    }
-    s.push_str("]}");
-    s.into_bytes()
 }
 
 /// The flint stone's file.
