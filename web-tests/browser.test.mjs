@@ -210,6 +210,17 @@ async function main() {
   await page.screenshot({ path: join(shots, 'drawn-triangle.png'), fullPage: true });
   await page.locator('#input').screenshot({ path: join(shots, 'drawn-triangle-board.png') });
 
+  // 2b. The shape-tolerance slider plans again for every triangle whose vertices are
+  // within 0.3% of its width of the drawn ones, and says how well they are oriented.
+  await page.evaluate(() => { delete document.body.dataset.shown; });
+  await page.locator('#tol-shape').fill('0.3');
+  await page.waitForSelector('body[data-shown="drawn polygon"]', { timeout: 30_000 });
+  const shaped = await page.textContent('#plan-summary');
+  check('the shape slider re-plans for a shape tolerance', /Squeeze plan: \d+ actions?.*every vertex within .* of its place \(ending within ±/.test(shaped), shaped);
+  await page.evaluate(() => { delete document.body.dataset.shown; });
+  await page.locator('#tol-shape').fill('0');
+  await page.waitForSelector('body[data-shown="drawn polygon"]', { timeout: 30_000 });
+
   check('no script or console errors on the page', pageErrors.length === 0, pageErrors.join(' | '));
   // From here on the server's 400 is expected (the browser logs it to the console).
   pageErrors.length = 0;

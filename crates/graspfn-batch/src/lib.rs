@@ -144,8 +144,22 @@ pub fn plan_for_class(
     angle_error: f64,
     com_error: f64,
 ) -> Result<graspfn::Plan, Failure> {
+    plan_for_tolerances(file, checked, kind, angle_error, com_error, 0.0)
+}
+
+/// The verified plan of `kind` for gripper angle errors up to `±angle_error` radians, a
+/// center-of-mass error `com_error` and every vertex within `shape_tolerance` of its place
+/// (`Checked::plan_for_tolerances`).
+pub fn plan_for_tolerances(
+    file: &str,
+    checked: &Checked<'_>,
+    kind: PlanKind,
+    angle_error: f64,
+    com_error: f64,
+    shape_tolerance: f64,
+) -> Result<graspfn::Plan, Failure> {
     checked
-        .plan_for_class(kind, angle_error, com_error)
+        .plan_for_tolerances(kind, angle_error, com_error, shape_tolerance)
         .map_err(|r| match r {
             Refusal::NoPlan(n) => Failure::new(FailureKind::NoPlan, file, "", n),
             Refusal::Disagreement(d) => Failure::new(FailureKind::Disagreement, file, "", d),

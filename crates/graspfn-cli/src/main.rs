@@ -50,11 +50,18 @@ enum Command {
         /// symmetry; a squeeze does not depend on the center of mass).
         #[arg(long, value_name = "LEN", default_value_t = 0.0)]
         com_error: f64,
+        /// The shortest plan that works for every polygon whose vertices are each within
+        /// LEN (the part's units) of their places, its center of mass moving with them
+        /// (and by --com-error more); it orients every such part to within the band the
+        /// plan reports (polygons without rotational symmetry).
+        #[arg(long, value_name = "LEN", default_value_t = 0.0)]
+        shape_tolerance: f64,
         #[command(flatten)]
         read: ReadArgs,
     },
-    /// Plan length against gripper angle error, for squeeze and push-grasp plans: for
-    /// each length, the largest error a plan of that length tolerates.
+    /// Plan length against gripper angle error, for squeeze and push-grasp plans (for
+    /// each length, the largest error a plan of that length tolerates), and against
+    /// shape tolerance (polygons without rotational symmetry).
     Robustness {
         /// The part file (`.json`, `.svg`, `.dxf`), or `-` for JSON on standard input.
         part: String,
@@ -362,6 +369,7 @@ fn run(cli: Cli) -> ExitCode {
             json,
             angle_error,
             com_error,
+            shape_tolerance,
             read,
         } => {
             if !(angle_error.is_finite() && (0.0..90.0).contains(&angle_error)) {
@@ -370,6 +378,10 @@ fn run(cli: Cli) -> ExitCode {
             }
             if !(com_error.is_finite() && com_error >= 0.0) {
                 eprintln!("error: --com-error must be a length, 0 or more");
+                return ExitCode::from(2);
+            }
+            if !(shape_tolerance.is_finite() && shape_tolerance >= 0.0) {
+                eprintln!("error: --shape-tolerance must be a length, 0 or more");
                 return ExitCode::from(2);
             }
             let (p, a) = match load(&part, &read.options()) {
@@ -385,7 +397,8 @@ fn run(cli: Cli) -> ExitCode {
             } else {
                 PlanKind::Squeeze
             };
-            match checked.plan_for_class(kind, angle_error.to_radians(), com_error) {
+            let eps = angle_error.to_radians();
+            match checked.plan_for_tolerances(kind, eps, com_error, shape_tolerance) {
                 Ok(p) => {
                     if json {
                         print_json(&json::plan_report(&p))
@@ -396,7 +409,20 @@ fn run(cli: Cli) -> ExitCode {
                 }
                 Err(graspfn::verify::Refusal::NoPlan(e)) => {
                     eprintln!("graspfn: {part}: {e}");
-                    if com_error > 0.0 && kind == PlanKind::PushGrasp {
+                    if shape_tolerance > 0.0 {
+                        match a.largest_shape_tolerance(&p, kind, com_error, eps) {
+                            Some(top) => eprintln!(
+                                "graspfn: {part}: the largest shape tolerance a {} plan tolerates{} is {top:.6}",
+                                kind.name(),
+                                if angle_error > 0.0 || com_error > 0.0 {
+                                    format!(" with ±{angle_error}° of angle error and {com_error} of center-of-mass error")
+                                } else {
+                                    String::new()
+                                }
+                            ),
+                            None => eprintln!("graspfn: {part}: no shape tolerance is certified (see above)"),
+                        }
+                    } else if com_error > 0.0 && kind == PlanKind::PushGrasp {
                         match a.largest_com_error(angle_error.to_radians()) {
                             Some(top) => eprintln!(
                                 "graspfn: {part}: the largest center-of-mass error a push-grasp plan tolerates{} is {top:.6}",
@@ -405,7 +431,7 @@ fn run(cli: Cli) -> ExitCode {
                             None => eprintln!("graspfn: {part}: no center-of-mass error is tolerated (see above)"),
                         }
                     }
-                    if angle_error > 0.0 && com_error == 0.0 {
+                    if angle_error > 0.0 && com_error == 0.0 && shape_tolerance == 0.0 {
                         if let Some(top) = graspfn::plan::largest_angle_error(a.transfer(kind)) {
                             eprintln!(
                                 "graspfn: {part}: the largest gripper angle error a {} plan tolerates is ±{:.4}°",
@@ -430,7 +456,7 @@ fn run(cli: Cli) -> ExitCode {
             if let Err(c) = check(&part, &p, &a) {
                 return c;
             }
-            let r = json::robustness_report(&a);
+            let r = json::robustness_report(&a, &p);
             if json {
                 print_json(&r)
             } else {

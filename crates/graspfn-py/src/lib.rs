@@ -545,6 +545,17 @@ impl Plan {
     fn com_error(&self) -> f64 {
         self.report.certified_for.com_error
     }
+    /// The shape tolerance the plan was made and checked for (the part's units).
+    #[getter]
+    fn shape_tolerance(&self) -> f64 {
+        self.report.certified_for.shape_tolerance
+    }
+    /// How far from `final_deg` a part of the class may end, degrees (0 without a shape
+    /// tolerance).
+    #[getter]
+    fn final_within_deg(&self) -> f64 {
+        self.report.final_within_deg
+    }
     /// `margin_deg` less `angle_error_deg`.
     #[getter]
     fn margin_beyond_deg(&self) -> f64 {
@@ -719,16 +730,6 @@ fn evaluate<'py>(
     Ok(PyArrayDyn::from_owned_array(py, out).into_any())
 }
 
-fn zero_only(name: &str, x: f64, what: &str) -> PyResult<()> {
-    if x == 0.0 {
-        Ok(())
-    } else {
-        Err(PyValueError::new_err(format!(
-            "{name}: plans for {what} are not built yet (graspfn plans for a gripper angle error, angle_error=); give 0 or leave it out"
-        )))
-    }
-}
-
 #[pymethods]
 impl Analysis {
     /// The part analysed.
@@ -848,8 +849,10 @@ impl Analysis {
     /// `Disagreement` when the check refuses it. `com_error` (the part's units): the plan
     /// holds for every center of mass within it of the nominal one (as `graspfn plan
     /// --com-error`: push-grasp plans of polygons without rotational symmetry; a squeeze
-    /// does not depend on the center of mass). `shape_tolerance` must be 0 (not built
-    /// yet: `ValueError`).
+    /// does not depend on the center of mass). `shape_tolerance` (the part's units): the
+    /// plan holds for every polygon whose vertices are each within it of their places
+    /// (as `graspfn plan --shape-tolerance`), which it orients to within
+    /// `Plan.final_within_deg`.
     #[pyo3(signature = (kind="squeeze", *, angle_error=0.0, com_error=0.0, shape_tolerance=0.0))]
     fn plan(
         &self,
@@ -878,20 +881,21 @@ impl Analysis {
                 "com_error must be a length, 0 or more",
             ));
         }
-        zero_only(
-            "shape_tolerance",
-            shape_tolerance,
-            "a tolerance of the shape",
-        )?;
+        if !(shape_tolerance.is_finite() && shape_tolerance >= 0.0) {
+            return Err(PyValueError::new_err(
+                "shape_tolerance must be a length, 0 or more",
+            ));
+        }
         let (src, a) = (self.src.clone(), self.analysis.clone());
         let report = compute(py, &self.src.file, move || {
             let checked = graspfn_batch::check(&src.file, &src.loaded.part, &a)?;
-            let p = graspfn_batch::plan_for_class(
+            let p = graspfn_batch::plan_for_tolerances(
                 &src.file,
                 &checked,
                 kind,
                 angle_error.to_radians(),
                 com_error,
+                shape_tolerance,
             )?;
             Ok(rj::plan_report(&p))
         })?;

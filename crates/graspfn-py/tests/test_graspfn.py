@@ -89,8 +89,9 @@ def analysis_dict(a):
 def plan_dict(p):
     return {
         "kind": p.kind, "actions_deg": p.actions_deg, "final_deg": p.final_deg, "symmetry_deg": p.symmetry_deg,
-        "margin_deg": p.margin_deg, "certified_for": {"angle_error_deg": p.angle_error_deg, "com_error": p.com_error},
-        "margin_beyond_deg": p.margin_beyond_deg, "verified": p.verified,
+        "margin_deg": p.margin_deg, "certified_for": {"angle_error_deg": p.angle_error_deg, "com_error": p.com_error,
+                                                   "shape_tolerance": p.shape_tolerance},
+        "margin_beyond_deg": p.margin_beyond_deg, "final_within_deg": p.final_within_deg, "verified": p.verified,
         "stages": [{"action_deg": s.action_deg, "interval_deg": list(s.interval_deg), "input_deg": list(s.input_deg),
                     "output_deg": list(s.output_deg)} for s in p.stages],
     }
@@ -126,6 +127,17 @@ def test_angle_error_plans_equal_the_command_line():
     p = graspfn.read("examples/lshape.json").analyze().plan("squeeze", angle_error=0.5)
     assert plan_dict(p) == out
     assert p.angle_error_deg == 0.5 and p.margin_deg >= 0.5
+
+
+def test_shape_tolerance_plans_equal_the_command_line():
+    args = ["examples/lshape.json", "--push-grasp", "--shape-tolerance", "0.02", "--com-error", "0.01"]
+    out = cli_json("plan", *args, "--json")
+    p = graspfn.read("examples/lshape.json").analyze().plan(
+        "push-grasp", shape_tolerance=0.02, com_error=0.01
+    )
+    assert plan_dict(p) == out
+    assert p.verified and p.shape_tolerance == 0.02 and p.com_error == 0.01
+    assert 0.0 < p.final_within_deg < 5.0
 
 
 def test_in_memory_parts_equal_files():
@@ -270,8 +282,10 @@ def test_arguments_refused(flint):
         flint.plan("squeeze", com_error=-0.1)
     with pytest.raises(graspfn.NoPlan, match="polygons only"):
         flint.plan("push-grasp", com_error=0.1)
-    with pytest.raises(ValueError, match="not built yet"):
+    with pytest.raises(graspfn.NoPlan, match="polygons only"):
         flint.plan("squeeze", shape_tolerance=0.1)
+    with pytest.raises(ValueError, match="shape_tolerance"):
+        flint.plan("squeeze", shape_tolerance=-1.0)
     assert flint.plan("squeeze", com_error=0.0, shape_tolerance=0.0).verified
     with pytest.raises(ValueError, match="expected"):
         flint.plan("grasp")
@@ -397,4 +411,4 @@ def test_com_error_plans_equal_the_command_line():
     p = a.plan("push-grasp", angle_error=1.0, com_error=0.5)
     cli = cli_json("plan", path, "--push-grasp", "--angle-error", "1", "--com-error", "0.5", "--json")
     assert p.actions_deg == cli["actions_deg"] and p.com_error == 0.5 and p.verified
-    assert cli["certified_for"] == {"angle_error_deg": 1.0, "com_error": 0.5}
+    assert cli["certified_for"] == {"angle_error_deg": 1.0, "com_error": 0.5, "shape_tolerance": 0.0}

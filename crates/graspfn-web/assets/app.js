@@ -83,17 +83,25 @@
   }
 
   // The plans' tolerance class, from the sliders: the gripper angle error in degrees,
-  // the center-of-mass error as a share of the part's width (sent as a length).
+  // the center-of-mass error and the shape tolerance (every vertex within it of its
+  // place) as shares of the part's width (sent as lengths).
   function tolerances() {
     const angle = Number($('tol-angle').value);
     const com = Number($('tol-com').value) / 100 * (state.width || 0);
-    return { angle_error: angle > 0 ? String(angle) : '', com_error: com > 0 ? String(com) : '' };
+    const shape = Number($('tol-shape').value) / 100 * (state.width || 0);
+    return {
+      angle_error: angle > 0 ? String(angle) : '',
+      com_error: com > 0 ? String(com) : '',
+      shape_tolerance: shape > 0 ? String(shape) : '',
+    };
   }
   function resetTolerances() {
     $('tol-angle').value = '0';
     $('tol-com').value = '0';
+    $('tol-shape').value = '0';
     $('tol-angle-out').textContent = '0.0';
     $('tol-com-out').textContent = '0.00';
+    $('tol-shape-out').textContent = '0.00';
   }
 
   async function analyse(body, name, drawn, replan) {
@@ -124,7 +132,7 @@
 
   // Moving a slider plans again for the new class (after it rests for a moment).
   let replanTimer = null;
-  for (const [id, out, digits] of [['tol-angle', 'tol-angle-out', 1], ['tol-com', 'tol-com-out', 2]]) {
+  for (const [id, out, digits] of [['tol-angle', 'tol-angle-out', 1], ['tol-com', 'tol-com-out', 2], ['tol-shape', 'tol-shape-out', 2]]) {
     $(id).addEventListener('input', () => {
       $(out).textContent = Number($(id).value).toFixed(digits);
       clearTimeout(replanTimer);
@@ -350,7 +358,8 @@
       const c = p.certified_for || {};
       const parts = [];
       if (c.angle_error_deg > 0) parts.push('gripper errors of ±' + fmt(c.angle_error_deg) + '°');
-      if (c.com_error > 0) parts.push('a center of mass anywhere within ' + fmt(c.com_error, 4) + u);
+      if (c.shape_tolerance > 0) parts.push('every vertex within ' + fmt(c.shape_tolerance, 4) + u + ' of its place (ending within ±' + fmt(p.final_within_deg) + '°)');
+      if (c.com_error > 0) parts.push('a center of mass anywhere within ' + fmt(c.com_error, 4) + u + (c.shape_tolerance > 0 ? ' of where the shape moves it' : ''));
       return parts.length ? ' (made for ' + parts.join(' and ') + ')' : '';
     };
     const line = (pv, what) => pv.plan

@@ -11,9 +11,9 @@
 //! * `element=ID`, `layer=NAME`, `units=U`, `join_tolerance=LEN`: the command line's
 //!   `--element`, `--layer`, `--units`, `--join-tolerance`;
 //! * `/api/plan`: `push_grasp=true` (or `kind=push-grasp`) for a push-grasp plan,
-//!   `angle_error=DEG` and `com_error=LEN` for the shortest plan that tolerates that
-//!   gripper angle error and center-of-mass error (`graspfn plan --angle-error
-//!   --com-error`);
+//!   `angle_error=DEG`, `com_error=LEN` and `shape_tolerance=LEN` for the shortest plan
+//!   that tolerates that gripper angle error, center-of-mass error and shape tolerance
+//!   (`graspfn plan --angle-error --com-error --shape-tolerance`; also on `/api/view`);
 //! * `/api/report`: `bundle=json` for every file of the report as JSON instead of the
 //!   HTML page, `starts=0,90,40,180` for the traces (`--starts`);
 //! * `/api/view`: `starts=…` for the animation and the traces.
@@ -197,6 +197,8 @@ pub struct Params {
     pub angle_error_deg: f64,
     /// `/api/plan`: the center-of-mass error the plan must tolerate (the part's units).
     pub com_error: f64,
+    /// `/api/plan`: the shape tolerance the plan must tolerate (the part's units).
+    pub shape_tolerance: f64,
     /// `/api/report`: every file as JSON.
     pub bundle_json: bool,
     /// Initial orientations of the traces and the animation, degrees.
@@ -268,6 +270,12 @@ fn parse_params(
             ("push_grasp" | "push-grasp", Route::Plan) => p.push_grasp = truthy(k, v)?,
             ("com_error" | "com-error", Route::Plan | Route::View) => {
                 p.com_error = match v.trim().parse::<f64>() {
+                    Ok(x) if x.is_finite() && x >= 0.0 => x,
+                    _ => return Err(ApiError::bad(k, format!("'{v}' is not a length"))),
+                }
+            }
+            ("shape_tolerance" | "shape-tolerance", Route::Plan | Route::View) => {
+                p.shape_tolerance = match v.trim().parse::<f64>() {
                     Ok(x) if x.is_finite() && x >= 0.0 => x,
                     _ => return Err(ApiError::bad(k, format!("'{v}' is not a length"))),
                 }
@@ -344,11 +352,12 @@ fn known(route: Route) -> &'static str {
         Route::Analyze => "format, name, element, layer, units, join_tolerance",
         Route::Plan => {
             "format, name, element, layer, units, join_tolerance, push_grasp, kind, angle_error, \
-             com_error"
+             com_error, shape_tolerance"
         }
         Route::Report => "format, name, element, layer, units, join_tolerance, bundle, starts",
         Route::View => {
-            "format, name, element, layer, units, join_tolerance, starts, angle_error, com_error"
+            "format, name, element, layer, units, join_tolerance, starts, angle_error, com_error, \
+             shape_tolerance"
         }
     }
 }
@@ -694,7 +703,12 @@ async fn plan_route(
         };
         let checked = graspfn::verify::check(&a.loaded.part, &a.analysis)
             .map_err(|d| ApiError::disagreement(&d))?;
-        match checked.plan_for_class(kind, p.angle_error_deg.to_radians(), p.com_error) {
+        match checked.plan_for_tolerances(
+            kind,
+            p.angle_error_deg.to_radians(),
+            p.com_error,
+            p.shape_tolerance,
+        ) {
             Ok(plan) => Ok(json::plan_report(&plan)),
             Err(graspfn::verify::Refusal::NoPlan(e)) => Err(ApiError::no_plan(&e)),
             Err(graspfn::verify::Refusal::Disagreement(d)) => Err(ApiError::disagreement(&d)),
@@ -765,7 +779,7 @@ async fn view_route(
     let max_name = state.config.max_name;
     let r = compute(&state, place, move || {
         let a = load(&bytes, &p, max_name)?;
-        let class = (p.angle_error_deg, p.com_error);
+        let class = (p.angle_error_deg, p.com_error, p.shape_tolerance);
         Ok(view::view(
             &a.loaded,
             &a.analysis,

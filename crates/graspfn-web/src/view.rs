@@ -260,9 +260,14 @@ fn plan_view(p: &Result<Plan, graspfn::NoPlan>) -> PlanView {
 /// Everything the page shows. `starts` (degrees) sets the animation's initial
 /// orientations and the report's traces; by default [`DEFAULT_STARTS`] and the
 /// report's own four. `class` is the plans' tolerance class: the gripper angle error in
-/// degrees and the center-of-mass error in the part's units (`(0, 0)`: the nominal
-/// part and exact actions).
-pub fn view(loaded: &Loaded, an: &Analysis, starts: Option<&[f64]>, class: (f64, f64)) -> View {
+/// degrees, the center-of-mass error and the shape tolerance in the part's units
+/// (`(0, 0, 0)`: the nominal part and exact actions).
+pub fn view(
+    loaded: &Loaded,
+    an: &Analysis,
+    starts: Option<&[f64]>,
+    class: (f64, f64, f64),
+) -> View {
     let mut opts = ReportOptions::default();
     if let Some(s) = starts {
         opts.starts_deg = s.to_vec();
@@ -271,6 +276,7 @@ pub fn view(loaded: &Loaded, an: &Analysis, starts: Option<&[f64]>, class: (f64,
     // error (the part's units).
     opts.angle_error = class.0.to_radians();
     opts.com_error = class.1;
+    opts.shape_tolerance = class.2;
     let report = build_pictures(&loaded.part, an, &opts);
     let anim_starts: Vec<f64> = starts
         .map(<[f64]>::to_vec)

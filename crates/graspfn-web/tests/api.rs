@@ -683,3 +683,46 @@ async fn fifty_requests_at_once_on_a_real_server() {
     }
     assert_eq!(answered, 50);
 }
+
+#[tokio::test]
+async fn tolerance_classes_reach_the_planner() {
+    let bytes = std::fs::read(root().join("examples/triangle.json")).unwrap();
+    // The command line's plan for the same class, byte for byte.
+    let loaded = parse_bytes(
+        &bytes,
+        Format::Json,
+        "triangle.json",
+        &ReadOptions::default(),
+    )
+    .unwrap();
+    let a = analyze(&loaded.part).unwrap();
+    let checked = graspfn::verify::check(&loaded.part, &a).unwrap();
+    let want = checked
+        .plan_for_tolerances(PlanKind::PushGrasp, 0.5f64.to_radians(), 0.0, 0.01)
+        .unwrap();
+    let r = post(
+        "/api/plan?push_grasp=true&angle_error=0.5&shape_tolerance=0.01",
+        bytes.clone(),
+    )
+    .await;
+    assert_eq!(r.status, StatusCode::OK, "{}", r.text());
+    assert_eq!(r.text(), pretty(&json::plan_report(&want)));
+    let v = r.json();
+    assert_eq!(v["certified_for"]["shape_tolerance"], 0.01);
+    assert!(v["final_within_deg"].as_f64().unwrap() > 0.0);
+    // The view's plans are made for the class too.
+    let r = post("/api/view?shape_tolerance=0.01", bytes.clone()).await;
+    assert_eq!(r.status, StatusCode::OK, "{}", r.text());
+    let v = r.json();
+    assert_eq!(
+        v["plans"]["squeeze"]["plan"]["certified_for"]["shape_tolerance"], 0.01,
+        "{v}"
+    );
+    // Beyond the largest tolerance: 422 with the reason; not a length: 400.
+    let r = post("/api/plan?shape_tolerance=5", bytes.clone()).await;
+    assert_eq!(r.status, StatusCode::UNPROCESSABLE_ENTITY, "{}", r.text());
+    assert!(r.text().contains("every vertex within 5"), "{}", r.text());
+    let r = post("/api/plan?shape_tolerance=-1", bytes).await;
+    assert_eq!(r.status, StatusCode::BAD_REQUEST, "{}", r.text());
+    assert!(r.text().contains("shape_tolerance"), "{}", r.text());
+}

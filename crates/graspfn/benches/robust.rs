@@ -1,6 +1,6 @@
-//! Certified robust planning (issue 13): the shortest plan for a gripper angle error and
-//! for a center-of-mass error, on a 1000-gon and on the flint stone, and the robustness
-//! table of the flint stone.
+//! Certified robust planning (issue 13): the shortest plan for a gripper angle error, for
+//! a center-of-mass error and for a shape tolerance, on a 1000-gon and on the flint stone
+//! (as a polygon, for the shape), and the robustness table of the flint stone.
 
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -58,6 +58,39 @@ fn robust(c: &mut Criterion) {
                 .unwrap()
         })
     });
+    // A shape class on the random 1000-gon and on the flint stone as a 64-gon (its file's
+    // curves are refused): the envelope plan, and the verified one (23 members).
+    let flint_gon = Part::new(
+        "flint as a polygon",
+        None,
+        LoopInput::Polygon(common::class::flint_polygon()),
+        vec![],
+        None,
+    )
+    .unwrap();
+    let fa = analyze(&flint_gon).unwrap();
+    for (name, part, a) in [
+        ("random 1000-gon", &part, &a),
+        ("flint 64-gon", &flint_gon, &fa),
+    ] {
+        for kind in [PlanKind::Squeeze, PlanKind::PushGrasp] {
+            let t = 0.5 * a.largest_shape_tolerance(part, kind, 0.0, 0.0).unwrap();
+            g.bench_function(format!("plan_for_shape, {name}, {}", kind.name()), |b| {
+                b.iter(|| {
+                    graspfn::plan::shape::plan_for_shape(&a.shape_part(part), kind, t, 0.0, 0.0)
+                        .unwrap()
+                })
+            });
+            let checked = graspfn::verify::check(part, a).unwrap();
+            g.bench_function(
+                format!(
+                    "verified plan_for_tolerances shape, {name}, {}",
+                    kind.name()
+                ),
+                |b| b.iter(|| checked.plan_for_tolerances(kind, 0.0, 0.0, t).unwrap()),
+            );
+        }
+    }
     g.finish();
 }
 

@@ -246,6 +246,50 @@ impl Analysis {
         }
     }
 
+    /// The shortest plan for gripper angle errors up to `±eps` radians, a center of mass
+    /// within `rho` of this one (or, with a shape tolerance, of where the shape moves it)
+    /// and every vertex of `part` (this analysis's part) within `t` of its place: for
+    /// `t > 0` made on the class's envelope ([`plan::shape::plan_for_shape`], polygons
+    /// only), else as [`Analysis::plan_for_class`].
+    pub fn plan_for_tolerances(
+        &self,
+        part: &Part,
+        kind: PlanKind,
+        eps: f64,
+        rho: f64,
+        t: f64,
+    ) -> Result<Plan, NoPlan> {
+        if t > 0.0 {
+            plan::shape::plan_for_shape(&self.shape_part(part), kind, t, rho, eps)
+        } else {
+            self.plan_for_class(kind, eps, rho)
+        }
+    }
+
+    /// What the shape planner takes of this analysis and its `part` ([`plan::shape`]).
+    pub fn shape_part<'a>(&'a self, part: &Part) -> plan::shape::ShapePart<'a> {
+        plan::shape::ShapePart::new(
+            part,
+            &self.hull,
+            self.center_of_mass,
+            self.area,
+            (self.squeeze.symmetry, self.push_grasp.symmetry),
+        )
+    }
+
+    /// The largest shape tolerance a plan of `kind` tolerates under a center-of-mass
+    /// error `rho` and gripper angle errors of `±eps`
+    /// ([`plan::shape::largest_shape_tolerance`]).
+    pub fn largest_shape_tolerance(
+        &self,
+        part: &Part,
+        kind: PlanKind,
+        rho: f64,
+        eps: f64,
+    ) -> Option<f64> {
+        plan::shape::largest_shape_tolerance(&self.shape_part(part), kind, rho, eps)
+    }
+
     /// What the center-of-mass planner takes of this analysis ([`plan::com`]).
     pub fn com_part(&self) -> plan::com::ComPart<'_> {
         plan::com::ComPart {

@@ -197,6 +197,10 @@ class Plan:
     @property
     def com_error(self) -> float: ...
     @property
+    def shape_tolerance(self) -> float: ...
+    @property
+    def final_within_deg(self) -> float: ...
+    @property
     def margin_beyond_deg(self) -> float: ...
     @property
     def verified(self) -> bool: ...
@@ -264,9 +268,11 @@ class Analysis:
         shape_tolerance: float = 0.0,
     ) -> Plan:
         """The shortest verified plan tolerating ±``angle_error`` DEGREES of gripper angle
-        error. Raises ``NoPlan``, ``Disagreement``; ``ValueError`` for a non-zero
-        ``shape_tolerance`` (not built yet); ``com_error`` is a length (push-grasp plans
-        of polygons without rotational symmetry)."""
+        error. Raises ``NoPlan``, ``Disagreement``, ``ValueError``; ``com_error`` is a
+        length (push-grasp plans of polygons without rotational symmetry);
+        ``shape_tolerance`` a length: every vertex within it of its place (polygons
+        without rotational symmetry), the part then oriented to within
+        ``Plan.final_within_deg``."""
     def report(self, dir: StrPath, *, starts_deg: Optional[Sequence[float]] = None) -> List[str]:
         """Writes ``graspfn report``'s pictures and page into ``dir``; the paths written."""
     def to_json(self) -> str:

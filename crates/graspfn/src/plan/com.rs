@@ -11,29 +11,19 @@
 //! edge's length, and a jump from below `−ρ` to above `ρ` is a band of width zero (the part
 //! rests on that edge whatever `c`).
 //!
-//! A part that turns forwards enters the next band and may leave it forwards only into
-//! a region where it turns forwards again; so it stops at the latest in the first band
-//! after which it turns back. Likewise backwards; and from inside a band it may go
-//! either way. The outcomes of a push from `θ` lie in `[P⁻(θ), P⁺(θ)]`, both
-//! non-decreasing step functions: the envelope of every member of the class. The squeeze
-//! that follows does not depend on `c`: the push-grasp's envelope is
-//! `[S(P⁻(θ)), S(P⁺(θ))]`.
+//! Where `r₀′` is below `−ρ`, above `ρ` or in the band, every member turns forwards, back
+//! or may stop: the stretches of [`crate::plan::envelope`], whose envelope
+//! `[P⁻(θ), P⁺(θ)]` holds the outcomes of a push for every member. The squeeze that
+//! follows does not depend on `c`: the push-grasp's envelope is `[S(P⁻(θ)), S(P⁺(θ))]`.
 //!
-//! **Plans.** Goldberg's backward chain on the envelope: the image of an interval
-//! `[a, b)` is `[G⁻(a), G⁺(b⁻))`, of width `G⁺(b⁻) − G⁻(a)`; the last interval is the
-//! widest whose image is one orientation, each earlier one the widest whose image is
-//! narrower than the next by `4ε` (the turn error, [`crate::plan::plan_for`]), until the
-//! whole circle's is. The argument of [`crate::plan::plan_for`] carries over with the
-//! envelope's image in place of the function's: the plan is the shortest valid for
-//! every center in the disc *that this envelope can certify*: the envelope is a superset
-//! of the real outcomes (exact where bands do not chain), so a shorter plan may exist.
+//! **Plans** are Goldberg's backward chain on that envelope ([`crate::plan::envelope`]).
 //! Bands are widened by [`BAND_PAD`] against rounding. Curved parts are refused.
 
 use crate::error::NoPlan;
 use crate::geom::{wrap, Point, HALF_TURN, TURN};
 use crate::hull::Hull;
-use crate::plan::goldberg::{place_forwards, Plan, PlanKind, STRICT};
-use crate::plan::propagate::FINAL_TOL;
+use crate::plan::envelope::{plan_on, Envelope, Stretch, Turn};
+use crate::plan::goldberg::{Plan, PlanKind};
 use crate::transfer::Transfer;
 
 /// What the planner takes of a part's analysis (`Analysis::com_part`): its hull and
@@ -51,41 +41,20 @@ pub struct ComPart<'a> {
     pub push_grasp_symmetry: f64,
 }
 
+/// How deep `c` lies inside a polygonal hull: its least distance to an edge's line
+/// (negative outside).
+pub fn depth(hull: &Hull, c: Point) -> f64 {
+    let n = hull.vertices.len();
+    (0..n)
+        .map(|i| {
+            let (p, q) = (hull.vertices[i], hull.vertices[(i + 1) % n]);
+            (q - p).cross(c - p) / (q - p).hypot()
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
 /// Bands are widened by this on each side (radians), against the rounding of `asin`.
 pub const BAND_PAD: f64 = 1e-9;
-
-/// How the part turns in a stretch of normal angles, for every center in the disc.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Turn {
-    /// `r₀′ < −ρ`: forwards.
-    Forwards,
-    /// `r₀′ > ρ`: backwards.
-    Backwards,
-    /// `|r₀′| ≤ ρ`: it may stop here.
-    Band,
-}
-
-/// A stretch `[from, to)` of jaw angles (lifted) and how the part turns there.
-#[derive(Clone, Copy, Debug)]
-struct Stretch {
-    from: f64,
-    to: f64,
-    turn: Turn,
-    /// A band that holds an edge's normal inside: `r_c′` may jump over zero there.
-    inner_edge: bool,
-}
-
-/// The push-grasp envelope: on cell `i`, `[at[i], at[i + 1])`, the outcomes lie in
-/// `[lo[i], hi[i]]` (lifted jaw angles); one period of `2π`, extended by periodicity.
-/// `stops` are the outcomes of the bands where the part may come to rest, in order: every
-/// outcome of every start lies in one of them.
-#[derive(Clone, Debug)]
-pub struct Envelope {
-    at: Vec<f64>,
-    lo: Vec<f64>,
-    hi: Vec<f64>,
-    stops: Vec<(f64, f64)>,
-}
 
 /// The stretches of one turn of normals, as jaw angles from `hull`'s first break.
 fn stretches(vertices: &[Point], breaks: &[f64], c: Point, rho: f64) -> Vec<Stretch> {
@@ -165,196 +134,33 @@ fn stretches(vertices: &[Point], breaks: &[f64], c: Point, rho: f64) -> Vec<Stre
     out
 }
 
-impl Envelope {
-    /// The push-grasp envelope of a polygon's analysis for centers within `rho` of its
-    /// center of mass; `None` for a curved part.
-    pub fn of(a: ComPart, rho: f64) -> Option<Envelope> {
-        let hull = a.hull;
-        if hull
-            .edges
-            .iter()
-            .any(|e| matches!(e, crate::hull::Edge::Arc(_)))
-        {
-            return None;
-        }
-        let st = stretches(&hull.vertices, &hull.breaks, a.center_of_mass, rho);
-        let k = st.len();
-        // Every walk below ends at a turn of each kind; without one (bands merged round
-        // the circle) the part may rest anywhere.
-        if [Turn::Forwards, Turn::Backwards, Turn::Band]
-            .iter()
-            .any(|t| !st.iter().any(|s| s.turn == *t))
-        {
-            return Some(Envelope {
-                at: vec![st[0].from, st[0].from + TURN],
-                lo: vec![f64::NEG_INFINITY],
-                hi: vec![f64::INFINITY],
-                stops: Vec::new(),
-            });
-        }
-        let idx = |j: isize| ((j % k as isize + k as isize) % k as isize) as usize;
-        let lift = |j: isize| (j.div_euclid(k as isize)) as f64 * TURN;
-        // The band (index, lifted) where a forwards turn starting at stretch j stops at
-        // the latest, and the band where it may stop first.
-        let forwards = |j: isize| -> (f64, f64) {
-            let mut m = j;
-            while st[idx(m)].turn != Turn::Band {
-                m += 1;
-            }
-            let first = st[idx(m)].from + lift(m);
-            while st[idx(m + 1)].turn != Turn::Backwards {
-                m += 1;
-            }
-            // m is the last stretch before a backwards turn: a band.
-            (first, st[idx(m)].to + lift(m))
-        };
-        let backwards = |j: isize| -> (f64, f64) {
-            let mut m = j;
-            while st[idx(m)].turn != Turn::Band {
-                m -= 1;
-            }
-            let first = st[idx(m)].to + lift(m);
-            while st[idx(m - 1)].turn != Turn::Forwards {
-                m -= 1;
-            }
-            (st[idx(m)].from + lift(m), first)
-        };
-        let mut env = Envelope {
-            at: Vec::with_capacity(k + 1),
-            lo: Vec::with_capacity(k),
-            hi: Vec::with_capacity(k),
-            stops: Vec::new(),
-        };
-        // The squeeze after the push: the lowest and highest rest from the push's
-        // outcomes (a hair outside, so that a jump of S at an end counts both ways).
-        let squeeze =
-            |lo: f64, hi: f64| (a.squeeze.eval_left(lo - 1e-12), a.squeeze.eval(hi + 1e-12));
-        for j in 0..k as isize {
-            let s = st[j as usize];
-            let (plo, phi) = match s.turn {
-                Turn::Forwards => forwards(j),
-                Turn::Backwards => backwards(j),
-                Turn::Band => (backwards(j).0, forwards(j).1),
-            };
-            env.at.push(s.from);
-            let (lo, hi) = squeeze(plo, phi);
-            env.lo.push(lo);
-            env.hi.push(hi);
-            // A band between a backwards and a forwards turn, with no edge inside, is a
-            // maximum of every r_c: nothing rests there (but on its unstable crest).
-            let crest = st[idx(j - 1)].turn == Turn::Backwards
-                && st[idx(j + 1)].turn == Turn::Forwards
-                && !s.inner_edge;
-            if s.turn == Turn::Band && !crest {
-                env.stops.push(squeeze(s.from, s.to));
-            }
-        }
-        env.at.push(st[0].from + TURN);
-        Some(env)
+/// The push-grasp envelope of a polygon's analysis for centers within `rho` of its
+/// center of mass ([`crate::plan::envelope`]); `None` for a curved part. The squeeze
+/// after the push does not depend on the center: each push's rests `[lo, hi]` become
+/// `[S(lo⁻), S(hi⁺)]` (a hair outside, so that a jump of `S` at an end counts both ways).
+pub fn com_envelope(a: ComPart, rho: f64) -> Option<Envelope> {
+    let hull = a.hull;
+    if hull
+        .edges
+        .iter()
+        .any(|e| matches!(e, crate::hull::Edge::Arc(_)))
+    {
+        return None;
     }
-
-    fn cells(&self) -> usize {
-        self.lo.len()
-    }
-
-    /// The image of the whole circle: every rest is in one of the stops, so it is the
-    /// circle less the widest gap between them (the stops' images in order, lifted).
-    fn whole_image(&self) -> Option<(f64, f64)> {
-        let m = self.stops.len();
-        let mut best: Option<(f64, (f64, f64))> = None;
-        for i in 0..m {
-            let (_, hi) = self.stops[i];
-            let (lo, _) = if i + 1 < m {
-                self.stops[i + 1]
-            } else {
-                (self.stops[0].0 + TURN, 0.0)
-            };
-            let gap = lo - hi;
-            if best.is_none_or(|(g, _)| gap > g) {
-                best = Some((gap, (lo, hi + TURN)));
-            }
-        }
-        best.map(|(_, iv)| iv)
-    }
-
-    /// Cell `i` (any integer: lifted by whole turns): its start, end, lowest and highest
-    /// outcome.
-    fn cell(&self, i: isize) -> (f64, f64, f64, f64) {
-        let k = self.cells() as isize;
-        let j = i.rem_euclid(k) as usize;
-        let off = i.div_euclid(k) as f64 * TURN;
-        (
-            self.at[j] + off,
-            self.at[j + 1] + off,
-            self.lo[j] + off,
-            self.hi[j] + off,
-        )
-    }
-
-    /// The cell that holds `x` (the one starting at `x` if it is a boundary).
-    fn locate(&self, x: f64) -> isize {
-        let k = self.cells() as isize;
-        let turns = ((x - self.at[0]) / TURN).floor();
-        let y = x - turns * TURN;
-        let j = self.at.partition_point(|&a| a <= y).clamp(1, k as usize) - 1;
-        j as isize + turns as isize * k
-    }
-
-    /// The image of the interval `[x, y]` of jaw angles: every outcome of every member.
-    pub fn image(&self, x: f64, y: f64) -> (f64, f64) {
-        // A hair outside, so that an end on a cell boundary counts on both sides.
-        let a = self.cell(self.locate(x - 1e-12)).2;
-        let b = self.cell(self.locate(y + 1e-12)).3;
-        (a, b)
-    }
-}
-
-/// The widest union of cells `i..=j` (`i` in the first turn) whose image is narrower
-/// than `limit`, at most `cap` wide: two pointers, since the image's lower end only grows
-/// with `i` and its upper end with `j`.
-fn widest(env: &Envelope, limit: f64, cap: f64, zero: bool) -> Option<(f64, f64)> {
-    let k = env.cells() as isize;
-    let mut best: Option<(f64, f64)> = None;
-    let mut j = 0isize;
-    for i in 0..k {
-        j = j.max(i);
-        let (from, _, lo, _) = env.cell(i);
-        let fits = |j: isize| {
-            let (_, to, _, hi) = env.cell(j);
-            let w = hi - lo;
-            (if zero { w <= FINAL_TOL } else { w < limit }) && to - from <= cap
-        };
-        if !fits(i) {
-            continue;
-        }
-        while j + 1 < i + 2 * k && fits(j + 1) {
-            j += 1;
-        }
-        let to = env.cell(j).1;
-        if best.is_none_or(|(a, b)| to - from > b - a + STRICT) {
-            best = Some((from, to));
-        }
-    }
-    best
+    let st = stretches(&hull.vertices, &hull.breaks, a.center_of_mass, rho);
+    let squeeze = |lo: f64, hi: f64| (a.squeeze.eval_left(lo - 1e-12), a.squeeze.eval(hi + 1e-12));
+    Some(Envelope::from_stretches(&st, TURN, squeeze, Vec::new()))
 }
 
 /// The shortest push-grasp plan for a polygon whose center of mass is anywhere within
 /// `rho` of the nominal one, with every action's gripper angle off by up to `±eps`
 /// (see the module). Oriented modulo the full turn.
 pub fn plan_for_com(a: ComPart, rho: f64, eps: f64) -> Result<Plan, NoPlan> {
-    let env = Envelope::of(a, rho).ok_or_else(|| NoPlan {
+    let env = com_envelope(a, rho).ok_or_else(|| NoPlan {
         reason: "plans for a center-of-mass error are certified for polygons only".into(),
     })?;
-    let t = TURN;
     // The disc of centers must stay inside the hull, where every r_c is positive.
-    let hull = a.hull;
-    let n = hull.vertices.len();
-    let inside = (0..n)
-        .map(|i| {
-            let (p, q) = (hull.vertices[i], hull.vertices[(i + 1) % n]);
-            (q - p).cross(a.center_of_mass - p) / (q - p).hypot()
-        })
-        .fold(f64::INFINITY, f64::min);
+    let inside = depth(a.hull, a.center_of_mass);
     if rho >= inside {
         return Err(NoPlan {
             reason: format!(
@@ -382,90 +188,9 @@ pub fn plan_for_com(a: ComPart, rho: f64, eps: f64) -> Result<Plan, NoPlan> {
         ),
     }
     };
-    let k = env.cells() as isize;
-    let whole_iv = env.whole_image().ok_or_else(|| {
-        refuse("the bands where the part may come to rest cover the whole circle".into())
-    })?;
-    let whole = whole_iv.1 - whole_iv.0;
-    let slack = 4.0 * eps + STRICT;
-    let first =
-        widest(&env, 0.0, t, true).ok_or_else(|| refuse("no interval has one outcome".into()))?;
-    let mut intervals = vec![first];
-    while whole >= (intervals[intervals.len() - 1].1 - intervals[intervals.len() - 1].0) - slack {
-        let w = intervals[intervals.len() - 1].1 - intervals[intervals.len() - 1].0;
-        match widest(&env, w - slack, t, false) {
-            Some(iv) if iv.1 - iv.0 > w + STRICT => intervals.push(iv),
-            _ => {
-                return Err(refuse(format!(
-                    "no interval wider than {:.4}° has an image narrow enough",
-                    w.to_degrees()
-                )))
-            }
-        }
-        if intervals.len() > 4 * k as usize + 8 {
-            return Err(refuse("the plan does not converge".into()));
-        }
-    }
-    // Forwards, as Goldberg's: each image centred in the next interval.
-    let stages = place_forwards(((0.0, t), whole_iv), &intervals, |x, y| env.image(x, y));
-    let image = stages[stages.len() - 1].output;
-    let actions: Vec<f64> = stages.iter().map(|s| wrap(s.action, t)).collect();
-    let margin = com_margin(&env, &actions);
-    let ok = propagate(&env, &actions, 0.0).is_some();
-    if !ok || margin < eps {
-        return Err(refuse(format!(
-            "the plan made for it tolerates only ±{:.4}° when propagated",
-            margin.to_degrees()
-        )));
-    }
-    Ok(Plan {
-        kind: PlanKind::PushGrasp,
-        final_angle: wrap(image.0, t),
-        actions,
-        symmetry: t,
-        period: t,
-        margin,
-        angle_error: eps,
-        com_error: rho,
-        propagated: ok,
-        verified: false,
-        stages,
-    })
-}
-
-/// Every orientation and every member propagated through the envelope, each stage's
-/// input widened by `±2ε`: the final orientation, if it is one.
-fn propagate(env: &Envelope, actions: &[f64], eps: f64) -> Option<f64> {
-    let mut image = env.whole_image()?;
-    for w in actions.windows(2) {
-        let shift = w[1] - w[0];
-        let input = (image.0 + shift - 2.0 * eps, image.1 + shift + 2.0 * eps);
-        if input.1 - input.0 >= TURN {
-            return None;
-        }
-        image = env.image(input.0, input.1);
-    }
-    (image.1 - image.0 <= FINAL_TOL).then(|| wrap(image.0, TURN))
-}
-
-/// The largest per-action error under which the plan still holds for the whole class.
-fn com_margin(env: &Envelope, actions: &[f64]) -> f64 {
-    if actions.len() == 1 {
-        return HALF_TURN;
-    }
-    if propagate(env, actions, 0.0).is_none() {
-        return 0.0;
-    }
-    let (mut lo, mut hi) = (0.0, 0.25 * TURN);
-    for _ in 0..60 {
-        let mid = 0.5 * (lo + hi);
-        if propagate(env, actions, mid).is_some() {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    lo
+    let mut plan = plan_on(&env, PlanKind::PushGrasp, eps, refuse)?;
+    plan.com_error = rho;
+    Ok(plan)
 }
 
 /// The largest center-of-mass error (the part's units) for which [`plan_for_com`] finds

@@ -88,6 +88,14 @@ pub struct Plan {
     /// mass within this distance of the nominal one (the part's units; 0 for the nominal
     /// center only).
     pub com_error: f64,
+    /// The shape tolerance the plan was made for (`plan::shape`): it holds for every
+    /// polygon whose vertices are each within this distance of the nominal ones (the
+    /// part's units; 0 for the nominal shape only).
+    pub shape_tolerance: f64,
+    /// How far from [`Plan::final_angle`] a member of the class may end (radians): the
+    /// half width of the final band, 0 where the last function does not vary over the
+    /// class.
+    pub final_spread: f64,
     /// Whether every initial orientation, propagated as intervals through the transfer
     /// function the plan was made from, ends at the final angle.
     pub propagated: bool,
@@ -229,6 +237,8 @@ pub fn plan_for(f: &Transfer, eps: f64) -> Result<Plan, NoPlan> {
     Ok(Plan {
         angle_error: eps,
         com_error: 0.0,
+        shape_tolerance: 0.0,
+        final_spread: 0.0,
         kind,
         final_angle,
         actions,

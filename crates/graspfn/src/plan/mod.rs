@@ -9,13 +9,17 @@
 //! | module | what |
 //! |---|---|
 //! | [`goldberg`] | the planner, backwards from the widest step |
+//! | [`envelope`] | the envelope of a tolerance class, and Goldberg's planner on it |
 //! | [`com`] | push-grasp plans for a center of mass anywhere in a disc (polygons) |
+//! | [`shape`] | plans for vertices anywhere in discs about their places (polygons) |
 //! | [`propagate`] | every orientation propagated through the transfer function, and the margin |
 //! | [`robustness`] | plan length against gripper angle error |
 
 pub mod com;
+pub mod envelope;
 pub mod goldberg;
 pub mod propagate;
 pub mod robustness;
+pub mod shape;
 
 pub use goldberg::{largest_angle_error, plan, plan_for, Plan, PlanKind, Stage, STRICT};

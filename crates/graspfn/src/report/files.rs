@@ -15,6 +15,8 @@ pub struct ReportOptions {
     pub angle_error: f64,
     /// The center-of-mass error the push-grasp plan must tolerate (the part's units).
     pub com_error: f64,
+    /// The shape tolerance the plans must tolerate (the part's units).
+    pub shape_tolerance: f64,
 }
 
 impl Default for ReportOptions {
@@ -23,6 +25,7 @@ impl Default for ReportOptions {
             starts_deg: vec![0.0, 90.0, 40.0, 180.0],
             angle_error: 0.0,
             com_error: 0.0,
+            shape_tolerance: 0.0,
         }
     }
 }

@@ -4,7 +4,8 @@
 use crate::analysis::Analysis;
 use crate::extrema::Extrema;
 use crate::geom::{deg, wrap, wrap_snap, Point};
-use crate::plan::Plan;
+use crate::part::boundary::Part;
+use crate::plan::{Plan, PlanKind};
 use crate::transfer::{PieceKind, Transfer};
 use serde::Serialize;
 
@@ -128,6 +129,9 @@ pub struct PlanReport {
     /// How much more angle error than its class the plan tolerates: `margin_deg` minus
     /// the class's `angle_error_deg`.
     pub margin_beyond_deg: f64,
+    /// How far from `final_deg` a member of the class may end, degrees: the half width of
+    /// the last squeeze's band (0 without a shape tolerance).
+    pub final_within_deg: f64,
     /// Checked by propagating every orientation.
     pub verified: bool,
     /// The stages, for those who want to see why.
@@ -135,8 +139,9 @@ pub struct PlanReport {
 }
 
 /// A tolerance class (issue 13): every action's gripper angle off by up to
-/// `±angle_error_deg`, independently, and the center of mass anywhere within
-/// `com_error` of the nominal one.
+/// `±angle_error_deg`, independently, every vertex anywhere within `shape_tolerance` of
+/// its place and the center of mass anywhere within `com_error` of the nominal one (of
+/// where the shape moves it, with a shape tolerance).
 #[derive(Clone, Copy, Debug, Serialize)]
 pub struct CertifiedFor {
     /// The largest gripper angle error, degrees.
@@ -144,6 +149,8 @@ pub struct CertifiedFor {
     /// The largest distance of the center of mass from the nominal one (the part's
     /// units).
     pub com_error: f64,
+    /// The largest distance of each vertex from its place (the part's units).
+    pub shape_tolerance: f64,
 }
 
 /// One stage of a plan.
@@ -271,7 +278,9 @@ pub fn plan_report(p: &Plan) -> PlanReport {
         certified_for: CertifiedFor {
             angle_error_deg: deg(p.angle_error),
             com_error: p.com_error,
+            shape_tolerance: p.shape_tolerance,
         },
+        final_within_deg: deg(p.final_spread),
         margin_beyond_deg: deg(p.margin - p.angle_error),
         verified: p.verified,
         stages: p
@@ -297,7 +306,31 @@ pub struct RobustnessRow {
     pub up_to_angle_error_deg: f64,
 }
 
-/// `graspfn robustness --json`: plan length against gripper angle error, per kind.
+/// One row of plan length against shape tolerance.
+#[derive(Clone, Debug, Serialize)]
+pub struct ShapeRobustnessRow {
+    /// Every vertex within this of its place (the part's units).
+    pub shape_tolerance: f64,
+    /// Actions of the shortest certified plan.
+    pub length: usize,
+    /// How far from its final direction a part of the class may end, degrees.
+    pub final_within_deg: f64,
+}
+
+/// Plan length against shape tolerance, for one kind: plans at tolerances evenly spaced
+/// up to the largest with a plan, or why there is none.
+#[derive(Clone, Debug, Serialize)]
+pub struct ShapeRobustnessReport {
+    /// The largest shape tolerance with a plan (`null` with none).
+    pub largest_shape_tolerance: Option<f64>,
+    /// The plans, smallest tolerance first.
+    pub rows: Vec<ShapeRobustnessRow>,
+    /// Why there is no table (curved or symmetric part, …).
+    pub refused: Option<String>,
+}
+
+/// `graspfn robustness --json`: plan length against gripper angle error and against
+/// shape tolerance, per kind.
 #[derive(Clone, Debug, Serialize)]
 pub struct RobustnessReport {
     /// The part's name.
@@ -306,10 +339,38 @@ pub struct RobustnessReport {
     pub squeeze: Vec<RobustnessRow>,
     /// Push-grasp plans.
     pub push_grasp: Vec<RobustnessRow>,
+    /// Squeeze plans against shape tolerance.
+    pub squeeze_shape: ShapeRobustnessReport,
+    /// Push-grasp plans against shape tolerance.
+    pub push_grasp_shape: ShapeRobustnessReport,
 }
 
-/// The robustness report of an analysis ([`crate::plan::robustness`]).
-pub fn robustness_report(a: &Analysis) -> RobustnessReport {
+/// The table against shape tolerance ([`crate::plan::robustness::shape_robustness`]).
+pub fn shape_robustness_report(a: &Analysis, part: &Part, kind: PlanKind) -> ShapeRobustnessReport {
+    match crate::plan::robustness::shape_robustness(&a.shape_part(part), kind) {
+        Ok(t) => ShapeRobustnessReport {
+            largest_shape_tolerance: Some(t.largest),
+            rows: t
+                .rows
+                .iter()
+                .map(|r| ShapeRobustnessRow {
+                    shape_tolerance: r.tolerance,
+                    length: r.length,
+                    final_within_deg: deg(r.final_spread),
+                })
+                .collect(),
+            refused: None,
+        },
+        Err(e) => ShapeRobustnessReport {
+            largest_shape_tolerance: None,
+            rows: Vec::new(),
+            refused: Some(e.reason),
+        },
+    }
+}
+
+/// The robustness report of an analysis of `part` ([`crate::plan::robustness`]).
+pub fn robustness_report(a: &Analysis, part: &Part) -> RobustnessReport {
     let rows = |kind| {
         crate::plan::robustness::robustness(a.transfer(kind))
             .into_iter()
@@ -323,5 +384,7 @@ pub fn robustness_report(a: &Analysis) -> RobustnessReport {
         name: a.name.clone(),
         squeeze: rows(crate::plan::PlanKind::Squeeze),
         push_grasp: rows(crate::plan::PlanKind::PushGrasp),
+        squeeze_shape: shape_robustness_report(a, part, PlanKind::Squeeze),
+        push_grasp_shape: shape_robustness_report(a, part, PlanKind::PushGrasp),
     }
 }

@@ -32,7 +32,7 @@ use std::path::{Path, PathBuf};
 pub fn build_report(part: &Part, a: &Analysis, opts: &ReportOptions) -> Report {
     let mut r = build_pictures(part, a, opts);
     r.files
-        .push(("robustness.svg".into(), svg::robustness_svg(a)));
+        .push(("robustness.svg".into(), svg::robustness_svg(a, part)));
     let page = html::index_html(
         a,
         &r.squeeze,
@@ -51,10 +51,20 @@ pub fn build_pictures(part: &Part, a: &Analysis, opts: &ReportOptions) -> Report
     let (squeeze, push_grasp) = match crate::verify::check(part, a) {
         Ok(checked) => (
             checked
-                .plan_for_class(PlanKind::Squeeze, opts.angle_error, opts.com_error)
+                .plan_for_tolerances(
+                    PlanKind::Squeeze,
+                    opts.angle_error,
+                    opts.com_error,
+                    opts.shape_tolerance,
+                )
                 .map_err(NoPlan::from),
             checked
-                .plan_for_class(PlanKind::PushGrasp, opts.angle_error, opts.com_error)
+                .plan_for_tolerances(
+                    PlanKind::PushGrasp,
+                    opts.angle_error,
+                    opts.com_error,
+                    opts.shape_tolerance,
+                )
                 .map_err(NoPlan::from),
         ),
         Err(d) => {

@@ -162,11 +162,24 @@ pub fn plan_table(name: &str, p: &Plan) -> String {
         deg(p.final_angle)
     );
     let _ = writeln!(s, "  margin: ±{:.2}° per action", deg(p.margin));
+    if p.shape_tolerance > 0.0 {
+        let _ = writeln!(
+            s,
+            "  made for every vertex within {} of its place: every such part ends within ±{:.4}° of the final direction",
+            p.shape_tolerance,
+            deg(p.final_spread)
+        );
+    }
     if p.com_error > 0.0 {
         let _ = writeln!(
             s,
-            "  made for every center of mass within {} of the nominal one",
-            p.com_error
+            "  made for every center of mass within {} of {}",
+            p.com_error,
+            if p.shape_tolerance > 0.0 {
+                "where the shape moves it"
+            } else {
+                "the nominal one"
+            }
         );
     }
     if p.angle_error > 0.0 {
@@ -217,6 +230,31 @@ pub fn robustness_table(name: &str, r: &crate::report::json::RobustnessReport) -
         }
         let last = rows[rows.len() - 1].up_to_angle_error_deg;
         let _ = writeln!(s, "    no plan beyond ±{last:.4}°");
+    }
+    let _ = writeln!(
+        s,
+        "Plan length against shape tolerance (every vertex within it of its place)"
+    );
+    for (kind, t) in [
+        ("squeeze", &r.squeeze_shape),
+        ("push-grasp", &r.push_grasp_shape),
+    ] {
+        let Some(top) = t.largest_shape_tolerance else {
+            let _ = writeln!(s, "  {kind}: {}", t.refused.as_deref().unwrap_or("no plan"));
+            continue;
+        };
+        let _ = writeln!(s, "  {kind}:");
+        for row in &t.rows {
+            let _ = writeln!(
+                s,
+                "    tolerance {:<12.6} {:>3} {:<8} ending within ±{:.4}°",
+                row.shape_tolerance,
+                row.length,
+                if row.length == 1 { "action" } else { "actions" },
+                row.final_within_deg
+            );
+        }
+        let _ = writeln!(s, "    no plan beyond a tolerance of {top:.6}");
     }
     s
 }

@@ -112,15 +112,34 @@ impl Checked<'_> {
     /// on the part, and for `rho > 0` also on members of the class
     /// ([`members::check_members`]).
     pub fn plan_for_class(&self, kind: PlanKind, eps: f64, rho: f64) -> Result<Plan, Refusal> {
-        let mut plan = self.analysis.plan_for_class(kind, eps, rho)?;
+        self.plan_for_tolerances(kind, eps, rho, 0.0)
+    }
+
+    /// The plan for gripper angle errors up to `±eps` radians, a center-of-mass error
+    /// `rho` and a shape tolerance `t` ([`Analysis::plan_for_tolerances`]), simulated on
+    /// the part, and on members of its class where it has one
+    /// ([`members::check_members`], [`members::check_shape_members`]).
+    pub fn plan_for_tolerances(
+        &self,
+        kind: PlanKind,
+        eps: f64,
+        rho: f64,
+        t: f64,
+    ) -> Result<Plan, Refusal> {
+        let mut plan = self
+            .analysis
+            .plan_for_tolerances(self.part, kind, eps, rho, t)?;
         check_plan(self.analysis, &plan)?;
-        if rho > 0.0 && kind == PlanKind::PushGrasp {
+        let check = |p: &Part, a: &Analysis| check_analysis(p, a).map(|_| ());
+        if t > 0.0 {
+            members::check_shape_members(self.part, &plan, t, rho, check, check_plan)?;
+        } else if rho > 0.0 && kind == PlanKind::PushGrasp {
             members::check_members(
                 self.part,
                 self.analysis.center_of_mass,
                 &plan,
                 rho,
-                |p, a| check_analysis(p, a).map(|_| ()),
+                check,
                 check_plan,
             )?;
         }

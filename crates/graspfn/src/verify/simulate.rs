@@ -68,8 +68,8 @@ pub fn act(kind: PlanKind, squeeze: &Rest, push: &Rest, theta: f64) -> f64 {
 }
 
 /// Runs the plan from every start and error pattern; the final jaw directions must agree
-/// with the plan's final angle modulo its symmetry, within [`AGREE`] and twice the
-/// `symmetry_error` that [`crate::verify::symmetry`] measured. Returns how many runs were
+/// with the plan's final angle modulo its symmetry, within [`AGREE`], twice the
+/// `symmetry_error` that [`crate::verify::symmetry`] measured and the plan's final spread. Returns how many runs were
 /// made.
 pub fn check_plan(
     plan: &Plan,
@@ -112,7 +112,8 @@ pub fn check_plan(
         );
     }
     let t = plan.symmetry;
-    let tol = AGREE + 2.0 * symmetry_error;
+    // A member of a shape class ends anywhere in the plan's final band.
+    let tol = AGREE + 2.0 * symmetry_error + plan.final_spread;
     let mut count = 0;
     for errors in &patterns {
         for &phi0 in &starts {
