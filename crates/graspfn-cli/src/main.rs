@@ -346,7 +346,27 @@ fn print_json<T: serde::Serialize>(v: &T) -> ExitCode {
     }
 }
 
+/// Keeps glibc's malloc from mapping and unmapping afresh the blocks of tens of
+/// megabytes that a command on a large part allocates and frees stage after stage: by
+/// default each is mapped on allocation and given back when freed, and every new one
+/// faults in zeroed pages again (a third of a 10⁶-gon's analysis went to page faults).
+/// Blocks up to the largest threshold glibc allows (32 MiB) come from the heap, whose
+/// free pages are kept for the next stage. Not for `serve`, which tunes malloc the other
+/// way for a long life.
+fn tune_malloc() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: mallopt only sets allocator parameters; no other thread exists yet.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 32 << 20);
+        libc::mallopt(libc::M_TRIM_THRESHOLD, i32::MAX);
+        libc::mallopt(libc::M_TOP_PAD, 64 << 20);
+    }
+}
+
 fn run(cli: Cli) -> ExitCode {
+    if !matches!(cli.command, Command::Serve(_)) {
+        tune_malloc();
+    }
     match cli.command {
         Command::Analyze { part, json, read } => {
             let (p, a) = match load(&part, &read.options()) {

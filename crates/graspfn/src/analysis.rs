@@ -55,17 +55,34 @@ pub struct Analysis {
 /// size, the results mapped back into the file's frame.
 pub fn analyze(part: &Part) -> Result<Analysis, Error> {
     let frame = part.own_frame();
-    let moved;
-    let local = if frame == Frame::IDENTITY {
-        part
+    // The hull and the moments in the part's own frame: a polygon's vertices moved one by
+    // one as they are read, a curved part moved whole (and dropped once read).
+    let (tol, hull, (area, centroid), given) = if frame == Frame::IDENTITY {
+        let moments = mass::region_moments(part);
+        (
+            part.tolerance,
+            Hull::of_part(part)?,
+            moments,
+            part.center_of_mass,
+        )
+    } else if part.loops().all(|l| l.polygonal) {
+        (
+            Tolerance::for_size(part.tolerance.size * frame.scale),
+            Hull::of_polygon_in(part, &frame),
+            mass::region_moments_in(part, &frame),
+            part.center_of_mass.map(|c| frame.to_local(c)),
+        )
     } else {
-        moved = part.in_frame(&frame);
-        &moved
+        let local = part.in_frame(&frame);
+        let moments = mass::region_moments(&local);
+        (
+            local.tolerance,
+            Hull::of_part(&local)?,
+            moments,
+            local.center_of_mass,
+        )
     };
-    let tol = local.tolerance;
-    let hull = Hull::of_part(local)?;
-    let (area, centroid) = mass::region_moments(local);
-    let center_of_mass = local.center_of_mass.unwrap_or(centroid);
+    let center_of_mass = given.unwrap_or(centroid);
     let outside = || -> Error {
         let c = frame.to_file(center_of_mass);
         PartError::new(
@@ -234,6 +251,13 @@ impl Analysis {
     /// of mass ([`plan::plan_for`]); a push-grasp plan for `rho > 0` is made on the
     /// envelope of the class ([`plan::com::plan_for_com`], polygons only).
     pub fn plan_for_class(&self, kind: PlanKind, eps: f64, rho: f64) -> Result<Plan, NoPlan> {
+        for (x, what) in [(rho, "center-of-mass error"), (eps, "angle error")] {
+            if !(x.is_finite() && x >= 0.0) {
+                return Err(NoPlan {
+                    reason: format!("the {what} must be a finite number, 0 or more, not {x}"),
+                });
+            }
+        }
         match kind {
             PlanKind::PushGrasp if rho > 0.0 => plan::com::plan_for_com(self.com_part(), rho, eps),
             _ => {
@@ -259,7 +283,8 @@ impl Analysis {
         rho: f64,
         t: f64,
     ) -> Result<Plan, NoPlan> {
-        if t > 0.0 {
+        if t != 0.0 {
+            // Refuses a tolerance that is not a finite length, 0 or more.
             plan::shape::plan_for_shape(&self.shape_part(part), kind, t, rho, eps)
         } else {
             self.plan_for_class(kind, eps, rho)

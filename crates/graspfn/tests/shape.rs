@@ -12,7 +12,8 @@ use common::class::{finals, parts, polygon};
 use common::curves::polyline_centroid;
 use common::{angle_dist, spread, Brute, Rng};
 use graspfn::geom::Point;
-use graspfn::plan::shape::{crossing_distance, plan_for_shape};
+use graspfn::part::clearance::crossing_distance;
+use graspfn::plan::shape::plan_for_shape;
 use graspfn::read::json::parse_part;
 use graspfn::{analyze, PlanKind};
 use std::f64::consts::TAU;
@@ -259,5 +260,100 @@ fn certified_against_empirical_shape_tolerances() {
                 show(breaks),
             );
         }
+    }
+}
+
+/// Regressions found in review.
+#[test]
+fn review_findings_stay_fixed() {
+    use common::{random_polygon, rotate};
+    use graspfn::geom::Point as P;
+    // A center of mass given by the file: its movement with the shape is unknown, so a
+    // push-grasp plan for a shape tolerance is refused; a squeeze does not depend on it.
+    let tri = vec![P::new(0.0, 0.0), P::new(3.0, 0.2), P::new(1.1, 1.7)];
+    let part = graspfn::Part::new(
+        "t",
+        None,
+        graspfn::part::LoopInput::Polygon(tri),
+        vec![],
+        Some(P::new(1.6, 0.5)),
+    )
+    .unwrap();
+    let a = analyze(&part).unwrap();
+    let checked = graspfn::verify::check(&part, &a).unwrap();
+    let e = checked
+        .plan_for_tolerances(PlanKind::PushGrasp, 0.0, 0.0, 0.01)
+        .unwrap_err();
+    assert!(e.to_string().contains("gives its center of mass"), "{e}");
+    assert!(
+        checked
+            .plan_for_tolerances(PlanKind::Squeeze, 0.0, 0.0, 0.01)
+            .unwrap()
+            .verified
+    );
+    // Existence is not monotone in t: the largest reported is the end of the first run,
+    // and every tolerance below it has a plan.
+    for (family, n, seed) in [(2u8, 8usize, 300u64), (1, 11, 206)] {
+        let part = polygon(&random_polygon(family, n, seed));
+        let a = analyze(&part).unwrap();
+        let top = a
+            .largest_shape_tolerance(&part, PlanKind::Squeeze, 0.0, 0.0)
+            .unwrap();
+        for k in 1..=40 {
+            let t = top * k as f64 / 40.0;
+            assert!(
+                a.plan_for_tolerances(&part, PlanKind::Squeeze, 0.0, 0.0, t)
+                    .is_ok(),
+                "family {family} seed {seed}: no plan at {t} below the largest {top}"
+            );
+        }
+    }
+    // A squeeze with a center-of-mass error deeper than the hull: the members' centers
+    // are not moved for a squeeze (it does not depend on them).
+    let part = polygon(&random_polygon(1, 9, 201));
+    let a = analyze(&part).unwrap();
+    let checked = graspfn::verify::check(&part, &a).unwrap();
+    assert!(
+        checked
+            .plan_for_tolerances(PlanKind::Squeeze, 0.0, 17.87, 0.05)
+            .unwrap()
+            .verified
+    );
+    // Plan length does not depend on how the part is turned in its file (the diameter's
+    // contacts trade sides across the half turn where the wrap is closed).
+    let pent = vec![
+        P::new(1.10766, -8.51958),
+        P::new(1.59537, -7.98986),
+        P::new(0.80748, -7.69820),
+        P::new(0.57988, -7.70783),
+        P::new(0.09589, -8.00479),
+    ];
+    for pts in [pent, random_polygon(0, 9, 4), random_polygon(1, 10, 8)] {
+        let lengths: Vec<usize> = (0..12)
+            .map(|k| {
+                let part = polygon(&rotate(&pts, k as f64 * 0.2618));
+                let a = analyze(&part).unwrap();
+                let top = a
+                    .largest_shape_tolerance(&part, PlanKind::Squeeze, 0.0, 0.0)
+                    .unwrap();
+                let t = 0.0493863f64.min(0.5 * top);
+                plan_for_shape(&a.shape_part(&part), PlanKind::Squeeze, t, 0.0, 0.0)
+                    .unwrap()
+                    .actions
+                    .len()
+            })
+            .collect();
+        assert!(lengths.iter().all(|&l| l == lengths[0]), "{lengths:?}");
+    }
+    // Arguments that are not lengths are refused, not taken as zero.
+    for bad in [f64::NAN, -1.0, f64::INFINITY] {
+        let e = a
+            .plan_for_tolerances(&part, PlanKind::Squeeze, 0.0, 0.0, bad)
+            .unwrap_err();
+        assert!(e.reason.contains("finite"), "{e}");
+        let e = a
+            .plan_for_tolerances(&part, PlanKind::PushGrasp, 0.0, bad, 0.0)
+            .unwrap_err();
+        assert!(e.reason.contains("finite"), "{e}");
     }
 }

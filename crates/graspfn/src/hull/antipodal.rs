@@ -107,11 +107,11 @@ pub fn for_each_antipodal_piece(hull: &Hull, tol: f64, mut visit: impl FnMut(Pie
 
 /// The pieces of the radius function over the normals `[φ₀, φ₀ + 2π)`: every feature of
 /// positive normal range, paired with the center of mass.
-pub fn central_pieces(hull: &Hull, tol: f64) -> Vec<Piece> {
+pub fn central_pieces(hull: &Hull, tol: f64) -> impl Iterator<Item = Piece> + '_ {
     let m = hull.feature_count();
     let b = &hull.breaks;
     (0..m)
-        .filter(|&f| b[f + 1] - b[f] > tol)
+        .filter(move |&f| b[f + 1] - b[f] > tol)
         .map(|f| Piece {
             lo: b[f],
             hi: b[f + 1],
@@ -120,7 +120,6 @@ pub fn central_pieces(hull: &Hull, tol: f64) -> Vec<Piece> {
             near: f,
             far: Opposite::Center,
         })
-        .collect()
 }
 
 #[cfg(test)]

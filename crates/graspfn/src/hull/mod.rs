@@ -22,9 +22,19 @@ pub mod polygon;
 use crate::curve::piece::pieces_of_arcs;
 use crate::error::PartError;
 use crate::part::boundary::Part;
+use crate::part::frame::Frame;
 pub use feature::{Edge, Feature, Hull};
 
 impl Hull {
+    /// The hull of a polygon's outline moved into `frame`, each vertex moved as Melkman's
+    /// algorithm reads it (the same hull as of the moved part, without a copy of it).
+    pub fn of_polygon_in(part: &Part, frame: &Frame) -> Hull {
+        let arcs = &part.outline.arcs;
+        Hull::from_convex_polygon(polygon::melkman_by(arcs.len(), |i| {
+            frame.to_local(arcs[i].start())
+        }))
+    }
+
     /// The hull of a part's outline: Melkman's algorithm for a polygon, the curved hull
     /// ([`curved::curved_hull`]) otherwise.
     pub fn of_part(part: &Part) -> Result<Hull, PartError> {

@@ -39,20 +39,23 @@ pub fn flatten_loop(l: &Loop, flat: f64) -> (Vec<Point>, Vec<usize>) {
             break;
         }
     }
-    // Consecutive duplicates (a flattened arc's end is the next arc's start).
-    let mut p2 = Vec::with_capacity(pts.len());
-    let mut o2 = Vec::with_capacity(pts.len());
-    for (k, p) in pts.iter().enumerate() {
-        if p2.last() != Some(p) {
-            p2.push(*p);
-            o2.push(owner[k]);
+    // Consecutive duplicates (a flattened arc's end is the next arc's start), dropped in
+    // place: no second copy of a large boundary.
+    let mut kept = 0;
+    for k in 0..pts.len() {
+        if kept == 0 || pts[kept - 1] != pts[k] {
+            pts[kept] = pts[k];
+            owner[kept] = owner[k];
+            kept += 1;
         }
     }
-    while p2.len() > 1 && p2.first() == p2.last() {
-        p2.pop();
-        o2.pop();
+    pts.truncate(kept);
+    owner.truncate(kept);
+    while pts.len() > 1 && pts.first() == pts.last() {
+        pts.pop();
+        owner.pop();
     }
-    (p2, o2)
+    (pts, owner)
 }
 
 /// Points along a curved arc from its start (its end excluded), each chord within

@@ -117,6 +117,11 @@ impl Frame {
         self.bezier(b, true)
     }
 
+    /// An arc into the part's frame.
+    pub fn arc_to_local(&self, a: &Arc) -> Arc {
+        self.arc(a)
+    }
+
     fn arc(&self, a: &Arc) -> Arc {
         match a {
             Arc::Segment { from, to } => Arc::Segment {

@@ -19,6 +19,7 @@ use crate::curve::arc::{Arc, RationalBezier};
 use crate::curve::quadrature::{adaptive, gauss_legendre, NOISE};
 use crate::geom::{Point, Vec2};
 use crate::part::boundary::{Loop, Part};
+use crate::part::frame::Frame;
 
 /// Area and first moment of a region.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -114,6 +115,27 @@ pub fn region_moments(part: &Part) -> (f64, Point) {
     let mut m = loop_moments(&part.outline, o);
     for h in &part.holes {
         let mh = loop_moments(h, o);
+        m.area -= mh.area;
+        m.moment -= mh.moment;
+    }
+    (m.area, o + m.centroid())
+}
+
+/// [`region_moments`] of the part moved into `frame`, each arc moved as it is
+/// integrated (the same numbers as on the moved part, without a copy of it).
+pub fn region_moments_in(part: &Part, frame: &Frame) -> (f64, Point) {
+    let o = frame.to_local(part.outline.arcs[0].start());
+    let moments = |l: &Loop| {
+        l.arcs.iter().fold(Moments::default(), |mut m, a| {
+            let (da, dm) = arc_moments(&frame.arc_to_local(a), o);
+            m.area += da;
+            m.moment += dm;
+            m
+        })
+    };
+    let mut m = moments(&part.outline);
+    for h in &part.holes {
+        let mh = moments(h);
         m.area -= mh.area;
         m.moment -= mh.moment;
     }

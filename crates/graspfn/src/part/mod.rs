@@ -9,12 +9,14 @@
 //! |---|---|
 //! | [`boundary`] | the part's types: loops of arcs, the part, its limits |
 //! | [`validate`] | [`Part::new`]: joining, orienting and checking the loops |
-//! | [`simple`] | the simplicity test (Shamos–Hoey sweep, exact predicates) |
+//! | [`simple`] | the simplicity test (a linear star test, then the Shamos–Hoey sweep; exact predicates) |
+//! | [`clearance`] | how far the boundary is from crossing itself |
 //! | [`flatten`] | curved loops flattened for the simplicity test |
 //! | [`frame`] | the part's own frame: moved to its middle, scaled to unit size |
 //! | [`mass`] | area and center of mass of the region, by Green's theorem |
 
 pub mod boundary;
+pub mod clearance;
 pub mod flatten;
 pub mod frame;
 pub mod mass;

@@ -1,5 +1,7 @@
 //! Is a closed polygonal boundary simple? Shamos and Hoey's sweep, with exact
-//! orientation predicates, in `O(n log n)`.
+//! orientation predicates, in `O(n log n)`; first, for one loop, a linear test that it
+//! is star-shaped about its vertex mean ([`star_simple`]), which every convex boundary
+//! and most drawn outlines pass.
 //!
 //! A boundary that crosses or touches itself has no well-defined inside, so the reader
 //! refuses it. The sweep visits segment ends in lexicographic order and keeps the
@@ -112,9 +114,59 @@ pub fn find_crossing(pts: &[Point]) -> Option<Crossing> {
     find_crossing_in(&[pts])
 }
 
+/// Whether a closed polygon is certainly simple because it is strictly star-shaped about
+/// the mean `c` of its vertices, by exact predicates in one pass: every edge turns the
+/// same way about `c` (`orient(c, pᵢ, pᵢ₊₁)` of one strict sign) and the boundary crosses
+/// the horizontal ray from `c` once. Then the angle about `c` moves strictly one way
+/// along every edge, by less than `π` each, and its total is one turn (the ray is crossed
+/// once), so every ray from `c` meets the boundary exactly once: the boundary is the graph
+/// of a radius over the angle, which has no crossing and no touching. `false` says
+/// nothing (the sweep decides).
+pub fn star_simple(pts: &[Point]) -> bool {
+    let n = pts.len();
+    if n < 3 {
+        return false;
+    }
+    let (sx, sy) = pts.iter().fold((0.0, 0.0), |(x, y), p| (x + p.x, y + p.y));
+    let c = Point::new(sx / n as f64, sy / n as f64);
+    if !(c.x.is_finite() && c.y.is_finite()) {
+        return false;
+    }
+    let sign = orient(c, pts[n - 1], pts[0]);
+    if sign == 0.0 {
+        return false;
+    }
+    let mut crossings = 0usize;
+    for i in 0..n {
+        let (a, b) = (pts[i], pts[(i + 1) % n]);
+        if orient(c, a, b) * sign <= 0.0 {
+            return false;
+        }
+        // Counterclockwise about c, the ray y = c.y, x > c.x is crossed upwards (and only
+        // there: an edge sweeps less than π); clockwise, downwards.
+        let crossed = if sign > 0.0 {
+            a.y < c.y && b.y >= c.y
+        } else {
+            a.y >= c.y && b.y < c.y
+        };
+        crossings += usize::from(crossed);
+    }
+    crossings == 1
+}
+
 /// Like [`find_crossing`] for several closed polygons at once: `None` when each is
 /// simple and no two of them meet.
 pub fn find_crossing_in(loops: &[&[Point]]) -> Option<Crossing> {
+    if let [one] = loops {
+        if star_simple(one) {
+            return None;
+        }
+    }
+    sweep(loops)
+}
+
+/// Shamos and Hoey's sweep over every loop's segments.
+fn sweep(loops: &[&[Point]]) -> Option<Crossing> {
     let segs = Segments::new(loops);
     let n = segs.len();
     if loops.iter().any(|l| l.len() < 2) {
@@ -361,6 +413,50 @@ impl Status {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Polygons about the origin at jittered angles and radii, some winding twice, some
+    /// with spikes through the center: wherever the linear test says simple, the sweep
+    /// agrees; and it says simple for every convex one.
+    #[test]
+    fn the_star_test_never_passes_what_the_sweep_refuses() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut passed, mut convex) = (0, 0);
+        for case in 0..3000 {
+            let n = 3 + case % 40;
+            let turns = if case % 5 == 0 { 2.0 } else { 1.0 };
+            let wild = case % 3 == 0;
+            let pts: Vec<Point> = (0..n)
+                .map(|k| {
+                    let t = std::f64::consts::TAU * turns * (k as f64 + 0.8 * next()) / n as f64;
+                    let r = if wild {
+                        0.05 + 2.0 * next()
+                    } else {
+                        1.0 + 0.1 * next()
+                    };
+                    Point::new(r * t.cos() + 0.3, r * t.sin() - 0.2)
+                })
+                .collect();
+            let reversed: Vec<Point> = pts.iter().rev().copied().collect();
+            for p in [&pts, &reversed] {
+                if star_simple(p) {
+                    passed += 1;
+                    assert!(sweep(&[p]).is_none(), "{p:?}");
+                }
+            }
+            let hull = crate::hull::polygon::melkman_by(pts.len(), |i| pts[i]);
+            if hull.len() >= 3 {
+                convex += 1;
+                assert!(star_simple(&hull), "{hull:?}");
+            }
+        }
+        assert!(passed > 1000 && convex > 2000, "{passed} {convex}");
+    }
 
     fn p(x: f64, y: f64) -> Point {
         Point::new(x, y)

@@ -7,7 +7,7 @@
 use crate::curve::arc::{Arc, ArcOrigin, MAX_DEGREE};
 use crate::curve::piece::positive_weights;
 use crate::error::PartError;
-use crate::geom::{bounding_box, orient, polygon_area, Point};
+use crate::geom::{bounding_box, orient, Point};
 use crate::part::boundary::{Loop, LoopInput, Part, ARC_LIMIT, COORDINATE_LIMIT};
 use crate::part::flatten::{flatten_loop, inside_polygon, FLATNESS};
 use crate::part::frame::Frame;
@@ -111,7 +111,7 @@ impl Part {
             }
         }
 
-        let (lo, hi) = bounding_box(loop_points(&outline));
+        let (lo, hi) = loop_box(&outline);
         let size = (hi.x - lo.x).hypot(hi.y - lo.y);
         // A tiny part (1e-300) is validated scaled by an exact power of two, so that no
         // distance, area or predicate underflows, and scaled back.
@@ -241,17 +241,14 @@ fn loop_len(l: &LoopInput) -> usize {
     }
 }
 
-/// Points that bound the loop's extent (arc ends and a few samples of curves).
-fn loop_points(l: &LoopInput) -> Vec<Point> {
+/// The box of the loop's extent (arc ends and a few samples of curves).
+fn loop_box(l: &LoopInput) -> (Point, Point) {
     match l {
-        LoopInput::Polygon(p) => p.clone(),
-        LoopInput::Arcs(arcs) => arcs
-            .iter()
-            .flat_map(|a| match a {
-                Arc::Segment { from, to } => vec![*from, *to],
-                _ => a.sample(16),
-            })
-            .collect(),
+        LoopInput::Polygon(p) => bounding_box(p.iter().copied()),
+        LoopInput::Arcs(arcs) => bounding_box(arcs.iter().flat_map(|a| match a {
+            Arc::Segment { from, to } => vec![*from, *to],
+            _ => a.sample(16),
+        })),
     }
 }
 
@@ -321,7 +318,7 @@ fn make_loop(input: LoopInput, prefix: &str, tol: &Tolerance) -> Result<Loop, Pa
         polygonal,
         origin,
     };
-    if polygonal && !has_three_non_collinear(&l.vertices()) {
+    if polygonal && !has_three_non_collinear(l.arcs.iter().map(Arc::start)) {
         return Err(PartError::new(
             namer.whole(),
             "all points are collinear: a part needs at least three non-collinear points",
@@ -340,11 +337,21 @@ fn orient_loop(l: Loop, place: &str, tol: &Tolerance) -> Result<Loop, PartError>
         origin: l.arcs[0].start(),
         scale,
     };
-    let local = frame.loop_to_local(&l);
     let area = if l.polygonal {
-        polygon_area(&local.vertices())
+        // The shoelace of `polygon_area` on the vertices moved one by one (a 10⁶-gon's
+        // loop copied into the frame cost 64 MB for one number).
+        let o = frame.to_local(l.arcs[0].start());
+        let mut s = 0.0;
+        for w in l.arcs.windows(2) {
+            s += (frame.to_local(w[0].start()) - o).cross(frame.to_local(w[1].start()) - o);
+        }
+        if l.arcs.len() < 3 {
+            0.0
+        } else {
+            0.5 * s
+        }
     } else {
-        loop_moments(&local, Point::ZERO).area
+        loop_moments(&frame.loop_to_local(&l), Point::ZERO).area
     };
     if area.abs() <= tol.area * scale * scale {
         return Err(PartError::new(place, "the boundary encloses zero area"));
@@ -515,17 +522,20 @@ fn fmt_gap(p: Point, a: Point, b: Point) -> String {
     format!("{:.6e}", (p - a).hypot().min((p - b).hypot()))
 }
 
-fn has_three_non_collinear(pts: &[Point]) -> bool {
-    let Some(&a) = pts.first() else { return false };
-    let Some(&b) = pts.iter().find(|&&p| p != a) else {
+fn has_three_non_collinear(pts: impl Iterator<Item = Point> + Clone) -> bool {
+    let Some(a) = pts.clone().next() else {
         return false;
     };
-    pts.iter().any(|&c| orient(a, b, c) != 0.0)
+    let Some(b) = pts.clone().find(|&p| p != a) else {
+        return false;
+    };
+    pts.clone().any(|c| orient(a, b, c) != 0.0)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geom::polygon_area;
 
     fn poly(v: &[(f64, f64)]) -> LoopInput {
         LoopInput::Polygon(v.iter().map(|&(x, y)| Point::new(x, y)).collect())

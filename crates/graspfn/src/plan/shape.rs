@@ -46,6 +46,7 @@ use crate::error::NoPlan;
 use crate::geom::{Point, HALF_TURN, TURN};
 use crate::hull::Hull;
 use crate::part::boundary::Part;
+use crate::part::clearance::crossing_distance;
 use crate::plan::envelope::{plan_on, Envelope, Stretch, Turn};
 use crate::plan::goldberg::{Plan, PlanKind};
 
@@ -75,6 +76,9 @@ pub struct ShapePart<'a> {
     pub hull: &'a Hull,
     /// The nominal center of mass.
     pub center_of_mass: Point,
+    /// Whether the file gives the center of mass (a non-uniform density, whose center's
+    /// movement with the shape is not known).
+    pub center_given: bool,
     /// The symmetry periods of the squeeze and push-grasp functions.
     pub symmetry: (f64, f64),
 }
@@ -105,6 +109,7 @@ impl<'a> ShapePart<'a> {
             polygon: part.loops().all(|l| l.polygonal),
             hull,
             center_of_mass,
+            center_given: part.center_of_mass.is_some(),
             symmetry,
         }
     }
@@ -123,74 +128,6 @@ impl<'a> ShapePart<'a> {
         let tube = 2.0 * t * self.perimeter + self.edges as f64 * HALF_TURN * t * t;
         (tube < self.area).then(|| tube * (self.reach() + t) / (self.area - tube))
     }
-}
-
-/// The distance `σ` below which members may cross themselves: the least distance between
-/// two edges that share no vertex, and from each edge to the far end of the next. While
-/// `2t < σ` no member crosses itself: every point of a member's edge is within `t` of the
-/// nominal edge's, so two edges that share no vertex stay `σ − 2t` apart; two that share
-/// one can meet elsewhere only lying on one line, one's far end on the other, which is
-/// `σ − 2t` away. The pairs are found by a sweep in `x`, pruned by the best so far.
-pub fn crossing_distance(loops: &[Vec<Point>]) -> f64 {
-    let mut edges: Vec<(usize, usize, Point, Point)> = Vec::new();
-    let mut best = f64::INFINITY;
-    for (l, pts) in loops.iter().enumerate() {
-        let n = pts.len();
-        for i in 0..n {
-            let (p, v, q) = (pts[i], pts[(i + 1) % n], pts[(i + 2) % n]);
-            edges.push((l, i, p, v));
-            if n > 2 || i == 0 {
-                best = best.min(segment_point(v, q, p)).min(segment_point(p, v, q));
-            }
-        }
-    }
-    edges.sort_by(|a, b| a.2.x.min(a.3.x).total_cmp(&b.2.x.min(b.3.x)));
-    for i in 0..edges.len() {
-        crate::cancel::checkpoint();
-        let (l, k, p, q) = edges[i];
-        let n = loops[l].len();
-        let xmax = p.x.max(q.x);
-        let (ylo, yhi) = (p.y.min(q.y), p.y.max(q.y));
-        for &(m, j, r, s) in &edges[i + 1..] {
-            if r.x.min(s.x) > xmax + best {
-                break;
-            }
-            if r.y.min(s.y) > yhi + best || r.y.max(s.y) < ylo - best {
-                continue;
-            }
-            if m == l && (j == (k + 1) % n || k == (j + 1) % n) {
-                continue;
-            }
-            best = best.min(segment_segment(p, q, r, s));
-        }
-    }
-    best
-}
-
-/// The distance from `x` to the segment `[a, b]`.
-fn segment_point(a: Point, b: Point, x: Point) -> f64 {
-    let ab = b - a;
-    let len2 = ab.hypot2();
-    let s = if len2 > 0.0 {
-        ((x - a).dot(ab) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (x - (a + ab * s)).hypot()
-}
-
-/// The distance between the segments `[a, b]` and `[c, d]` (zero where they cross).
-fn segment_segment(a: Point, b: Point, c: Point, d: Point) -> f64 {
-    let side = |p: Point, q: Point, x: Point| (q - p).cross(x - p);
-    let (s1, s2) = (side(a, b, c), side(a, b, d));
-    let (s3, s4) = (side(c, d, a), side(c, d, b));
-    if s1 * s2 < 0.0 && s3 * s4 < 0.0 {
-        return 0.0;
-    }
-    segment_point(a, b, c)
-        .min(segment_point(a, b, d))
-        .min(segment_point(c, d, a))
-        .min(segment_point(c, d, b))
 }
 
 /// The function whose stretches are found.
@@ -383,7 +320,7 @@ fn stretches(sp: &ShapePart, t: f64, fun: Fun) -> Option<Vec<Stretch>> {
             return None;
         }
     }
-    Some(merge(leaves, period))
+    Some(merge(leaves, period, matches!(fun, Fun::Diameter)))
 }
 
 /// A stretch being merged: for a band, its single candidates if every leaf had the same.
@@ -402,8 +339,10 @@ impl Run {
 }
 
 /// The leaves merged into stretches, the wrap closed, as jaw angles. A band is an inner
-/// edge unless one pair of single candidates holds throughout.
-fn merge(leaves: Vec<Leaf>, period: f64) -> Vec<Stretch> {
+/// edge unless one pair of single candidates holds throughout. For the diameter
+/// (`swap`), the period is half a turn and the two contacts trade sides across it: the
+/// pair `(a, b)` just before the wrap is `(b, a)` just after.
+fn merge(leaves: Vec<Leaf>, period: f64, swap: bool) -> Vec<Stretch> {
     let zero_band = |at: f64| Run {
         s: Stretch {
             from: at,
@@ -442,7 +381,12 @@ fn merge(leaves: Vec<Leaf>, period: f64) -> Vec<Stretch> {
         let first = out.remove(0);
         let last = out.last_mut().expect("two stretches or more");
         last.s.to = first.s.to + period;
-        last.join(first.key, first.s.inner_edge);
+        let key = if swap {
+            first.key.map(|(a, b)| (b, a))
+        } else {
+            first.key
+        };
+        last.join(key, first.s.inner_edge);
     } else if n > 1 && out[n - 1].s.turn == Turn::Forwards && out[0].s.turn == Turn::Backwards {
         out.push(zero_band(out[0].s.from + period));
     }
@@ -498,10 +442,21 @@ pub fn plan_for_shape(
     rho: f64,
     eps: f64,
 ) -> Result<Plan, NoPlan> {
+    for (x, what) in [
+        (t, "shape tolerance"),
+        (rho, "center-of-mass error"),
+        (eps, "angle error"),
+    ] {
+        if !(x.is_finite() && x >= 0.0) {
+            return Err(NoPlan {
+                reason: format!("the {what} must be a finite number, 0 or more, not {x}"),
+            });
+        }
+    }
     let class = || {
-        let mut s = format!("every vertex within {t} of its place");
+        let mut s = format!("every vertex within {} of its place", length(t));
         if rho > 0.0 {
-            s += &format!(", the center of mass within {rho} more");
+            s += &format!(", the center of mass within {} more", length(rho));
         }
         if eps > 0.0 {
             s += &format!(" and gripper angle errors of ±{:.4}°", eps.to_degrees());
@@ -529,11 +484,21 @@ pub fn plan_for_shape(
             ),
         });
     }
+    if sp.center_given && kind == PlanKind::PushGrasp {
+        return Err(NoPlan {
+            reason: "the part file gives its center of mass (a non-uniform density), whose \
+                     movement with the shape is not known: push-grasp plans for a shape \
+                     tolerance take the area's center; give how far the center may be from \
+                     the file's with --com-error instead"
+                .into(),
+        });
+    }
     let sigma = crossing_distance(&sp.loops);
     if 2.0 * t >= sigma {
         return Err(refuse(format!(
-            "members may cross themselves: two edges of the part are {sigma} apart, so the \
-             tolerance must be below half that"
+            "members may cross themselves: two edges of the part are {} apart, so the \
+             tolerance must be below half that",
+            length(sigma)
         )));
     }
     let too_big = || refuse("the class needs more than the budget of proved pieces".into());
@@ -563,17 +528,46 @@ pub fn plan_for_shape(
     Ok(plan)
 }
 
-/// The largest shape tolerance for which [`plan_for_shape`] finds a plan of `kind` under
-/// a center-of-mass error `rho` and gripper angle errors of `±eps`, to `1e-6` of the part's
-/// reach by bisection (a plan for a class holds for every smaller one); `None` if there is
-/// none even for `0`.
+/// A length for a message: in full where that is short, else in exponent form.
+fn length(x: f64) -> String {
+    if x != 0.0 && !(1e-4..1e6).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
+/// Tolerances tried from 0 up by [`largest_shape_tolerance`] before its bisection.
+pub const SCAN: usize = 32;
+
+/// The largest shape tolerance up to which [`plan_for_shape`] finds a plan of `kind`
+/// under a center-of-mass error `rho` and gripper angle errors of `±eps`: the end of the
+/// run of tolerances with plans that starts at 0, on [`SCAN`] tolerances evenly up to the
+/// least of the part's reach and half its crossing distance, refined to `1e-6` of the
+/// reach by bisection after the last that has one; `None` if there is none even for `0`.
+/// Existence is not monotone in the tolerance (as it grows, bands merge, and with them
+/// what counts as one final orientation), so plans may exist again beyond it.
 pub fn largest_shape_tolerance(sp: &ShapePart, kind: PlanKind, rho: f64, eps: f64) -> Option<f64> {
     plan_for_shape(sp, kind, 0.0, rho, eps).ok()?;
     let size = sp.reach();
-    let (mut lo, mut hi) = (0.0, size.min(0.5 * crossing_distance(&sp.loops)));
+    let cap = size.min(0.5 * crossing_distance(&sp.loops));
+    let ok = |t: f64| plan_for_shape(sp, kind, t, rho, eps).is_ok();
+    let mut lo = 0.0;
+    let mut hi = cap;
+    for k in 1..=SCAN {
+        let t = cap * k as f64 / SCAN as f64;
+        if !ok(t) {
+            hi = t;
+            break;
+        }
+        lo = t;
+    }
+    if lo >= cap {
+        return Some(cap);
+    }
     while hi - lo > 1e-6 * size {
         let mid = 0.5 * (lo + hi);
-        if plan_for_shape(sp, kind, mid, rho, eps).is_ok() {
+        if ok(mid) {
             lo = mid;
         } else {
             hi = mid;

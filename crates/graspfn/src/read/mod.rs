@@ -89,7 +89,15 @@ pub fn read_file_with(path: &str, opts: &ReadOptions) -> Result<Loaded, ReadErro
         .and_then(|s| s.to_str())
         .filter(|_| path != "-")
         .unwrap_or("part");
-    parse_bytes(&bytes, Format::of_path(path), stem, opts).map_err(wrap)
+    let format = Format::of_path(path);
+    if format == Format::Json {
+        // The text is let go before the part is built from what was read of it (a
+        // 10⁶-gon's 30 MB need not stay beside its arcs).
+        let input = json_input(&bytes, stem, opts).map_err(wrap)?;
+        drop(bytes);
+        return json_loaded(input, opts).map_err(wrap);
+    }
+    parse_bytes(&bytes, format, stem, opts).map_err(wrap)
 }
 
 fn read_bytes(path: &str) -> Result<Vec<u8>, PartError> {
@@ -130,6 +138,16 @@ pub fn parse_bytes(
     default_name: &str,
     opts: &ReadOptions,
 ) -> Result<Loaded, PartError> {
+    check_options(bytes, format, opts)?;
+    match format {
+        Format::Json => json_loaded(json_input(bytes, default_name, opts)?, opts),
+        Format::Svg => svg::parse(bytes, default_name, opts),
+        Format::Dxf => dxf::parse(bytes, default_name, opts),
+    }
+}
+
+/// The options that do not apply to the format, a blank `--units`, an empty file.
+fn check_options(bytes: &[u8], format: Format, opts: &ReadOptions) -> Result<(), PartError> {
     if opts.element.is_some() && format != Format::Svg {
         return Err(PartError::new(
             "--element",
@@ -156,20 +174,32 @@ pub fn parse_bytes(
     if bytes.iter().all(|b| b.is_ascii_whitespace()) {
         return Err(PartError::new("", "the file is empty"));
     }
-    match format {
-        Format::Json => {
-            let input = json::input_from_bytes(bytes, default_name)?;
-            let source = input.units.as_deref().and_then(units::mm_per_unit);
-            let input = units::apply_to_input(input, source, opts)?;
-            Ok(Loaded {
-                part: input.build()?,
-                warnings: vec![],
-                places: Places::default(),
-            })
-        }
-        Format::Svg => svg::parse(bytes, default_name, opts),
-        Format::Dxf => dxf::parse(bytes, default_name, opts),
-    }
+    Ok(())
+}
+
+/// A JSON part's text read (options checked as [`parse_bytes`] checks them), not yet
+/// built.
+fn json_input(
+    bytes: &[u8],
+    default_name: &str,
+    opts: &ReadOptions,
+) -> Result<crate::read::input::PartInput, PartError> {
+    check_options(bytes, Format::Json, opts)?;
+    json::input_from_bytes(bytes, default_name)
+}
+
+/// A JSON part built from what was read, in the units asked for.
+fn json_loaded(
+    input: crate::read::input::PartInput,
+    opts: &ReadOptions,
+) -> Result<Loaded, PartError> {
+    let source = input.units.as_deref().and_then(units::mm_per_unit);
+    let input = units::apply_to_input(input, source, opts)?;
+    Ok(Loaded {
+        part: input.build()?,
+        warnings: vec![],
+        places: Places::default(),
+    })
 }
 
 fn io_message(e: &std::io::Error) -> String {

@@ -136,7 +136,8 @@ pub fn check_shape_members(
         )
         .map_err(|e| fail(format!("is not a valid part ({e})")))?;
         let mut a = analyze(&member).map_err(|e| fail(format!("cannot be analysed ({e})")))?;
-        if rho > 0.0 {
+        // A squeeze does not depend on the center of mass.
+        if rho > 0.0 && plan.kind == crate::plan::PlanKind::PushGrasp {
             let ang = TAU * pattern as f64 / 23.0;
             let c = a.center_of_mass;
             member.center_of_mass = Some(Point::new(c.x + rho * ang.cos(), c.y + rho * ang.sin()));
@@ -146,7 +147,7 @@ pub fn check_shape_members(
         runs += simulate(&a, plan).map_err(|d| {
             Disagreement(format!(
                 "on a member of the shape class ({what} by {t}{}): {}",
-                if rho > 0.0 {
+                if rho > 0.0 && plan.kind == crate::plan::PlanKind::PushGrasp {
                     format!(", its center of mass moved by {rho}")
                 } else {
                     String::new()

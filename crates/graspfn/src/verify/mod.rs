@@ -25,11 +25,13 @@ pub mod support;
 pub mod symmetry;
 
 use crate::analysis::Analysis;
+use crate::curve::arc::Arc;
 use crate::error::NoPlan;
 use crate::extrema::{Extrema, Which};
 use crate::part::boundary::Part;
 use crate::part::frame::Frame;
 use crate::plan::{Plan, PlanKind};
+use std::borrow::Cow;
 use std::f64::consts::{PI, TAU};
 use support::Oracle;
 
@@ -148,13 +150,15 @@ impl Checked<'_> {
     }
 }
 
-/// The part in the analysis's own frame, and the analysis's extrema mapped into it.
-fn local(part: &Part, a: &Analysis) -> (Part, Extrema, Extrema) {
+/// The outline's arcs in the analysis's own frame (borrowed where that is the file's:
+/// holes never support, and a large part is not copied), and the analysis's extrema
+/// mapped into it.
+fn local<'a>(part: &'a Part, a: &Analysis) -> (Cow<'a, [Arc]>, Extrema, Extrema) {
     let frame = a.frame;
-    let part = if frame == Frame::IDENTITY {
-        part.clone()
+    let arcs = if frame == Frame::IDENTITY {
+        Cow::Borrowed(part.outline.arcs.as_slice())
     } else {
-        part.in_frame(&frame)
+        Cow::Owned(frame.arcs_to_local(&part.outline.arcs))
     };
     let into = |e: &Extrema| {
         let mut e = e.clone();
@@ -169,13 +173,13 @@ fn local(part: &Part, a: &Analysis) -> (Part, Extrema, Extrema) {
         }
         e
     };
-    (part, into(&a.diameter), into(&a.radius))
+    (arcs, into(&a.diameter), into(&a.radius))
 }
 
 /// Checks the analysis's extrema of `d` and `r` against the part itself.
 pub fn check_analysis(part: &Part, a: &Analysis) -> Result<Certificate, Disagreement> {
-    let (part, d, r) = local(part, a);
-    let oracle = Oracle::new(&part.outline.arcs);
+    let (arcs, d, r) = local(part, a);
+    let oracle = Oracle::new(&arcs);
     let center = match r.which {
         Which::Radius(c) => c,
         Which::Diameter => unreachable!("the radius function has a center"),

@@ -164,24 +164,25 @@ fn monotone_chain(mut pts: Vec<Point>) -> Vec<Point> {
     if pts.len() < 3 {
         return pts;
     }
-    let mut lower: Vec<Point> = Vec::new();
+    // Andrew's two chains in one vector, the upper appended to the lower (no second
+    // copy of a large boundary).
+    let mut hull: Vec<Point> = Vec::with_capacity(pts.len() + 1);
     for &p in &pts {
-        while lower.len() >= 2 && orient(lower[lower.len() - 2], lower[lower.len() - 1], p) <= 0.0 {
-            lower.pop();
+        while hull.len() >= 2 && orient(hull[hull.len() - 2], hull[hull.len() - 1], p) <= 0.0 {
+            hull.pop();
         }
-        lower.push(p);
+        hull.push(p);
     }
-    let mut upper: Vec<Point> = Vec::new();
-    for &p in pts.iter().rev() {
-        while upper.len() >= 2 && orient(upper[upper.len() - 2], upper[upper.len() - 1], p) <= 0.0 {
-            upper.pop();
+    let base = hull.len();
+    for &p in pts.iter().rev().skip(1) {
+        while hull.len() > base && orient(hull[hull.len() - 2], hull[hull.len() - 1], p) <= 0.0 {
+            hull.pop();
         }
-        upper.push(p);
+        hull.push(p);
     }
-    lower.pop();
-    upper.pop();
-    lower.extend(upper);
-    lower
+    // The last point is the first again.
+    hull.pop();
+    hull
 }
 
 fn arc_box(a: &Arc) -> Rect {

@@ -1,0 +1,201 @@
+//! A valid JSON part read straight into its points and arcs (issue 15): the polygon's
+//! vertices go from the text into a `Vec<Point>`, each boundary arc from a small value
+//! into an [`Arc`], with no value tree of the whole file (which cost a heap block per
+//! vertex: a 10⁶-gon's tree took more time and memory than the analysis).
+//!
+//! This reading only says yes or no: any error, a key given twice, both 'polygon' and
+//! 'boundary', or anything it does not expect, and it gives up (`None`), so that the
+//! careful reading ([`crate::read::json::walk`]) reads the file again and names the
+//! error's place exactly as it always has. What it takes it takes to the same part:
+//! numbers go through `serde_json`'s own parser either way, arcs through the same
+//! [`walk::arc`], and the rest of the object (name, units, holes, center of mass)
+//! through the same [`walk::input_from_object`].
+
+use crate::curve::arc::Arc;
+use crate::geom::Point;
+use crate::part::LoopInput;
+use crate::read::input::PartInput;
+use crate::read::json::walk;
+use crate::read::strict::Strict;
+use serde::de::{self, Deserialize, Deserializer, MapAccess, SeqAccess, Visitor};
+use serde_json::{Map, Value};
+use std::fmt;
+
+/// The part of a valid file, or `None` (read it again with [`walk`]).
+pub fn input(bytes: &[u8], default_name: &str) -> Option<PartInput> {
+    let top: Top = serde_json::from_slice(bytes).ok()?;
+    let outline = match (top.polygon, top.boundary) {
+        (Some(p), None) => LoopInput::Polygon(p),
+        (None, Some(b)) => LoopInput::Arcs(b),
+        _ => return None,
+    };
+    walk::input_from_object(&top.rest, Some(outline), default_name).ok()
+}
+
+/// The top-level object: its outline read straight, every other key as a value.
+struct Top {
+    polygon: Option<Vec<Point>>,
+    boundary: Option<Vec<Arc>>,
+    rest: Map<String, Value>,
+}
+
+/// Gives up: the careful reading will say why.
+fn give_up<E: de::Error>() -> E {
+    E::custom("read again with the value tree")
+}
+
+impl<'de> Deserialize<'de> for Top {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Top, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = Top;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a part object")
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Top, A::Error> {
+                let mut top = Top {
+                    polygon: None,
+                    boundary: None,
+                    rest: Map::new(),
+                };
+                while let Some(key) = map.next_key::<String>()? {
+                    match key.as_str() {
+                        "polygon" if top.polygon.is_none() => {
+                            top.polygon = Some(map.next_value::<Polygon>()?.0)
+                        }
+                        "boundary" if top.boundary.is_none() => {
+                            top.boundary = Some(map.next_value::<Boundary>()?.0)
+                        }
+                        "polygon" | "boundary" => return Err(give_up()),
+                        _ if top.rest.contains_key(&key) => return Err(give_up()),
+                        _ => {
+                            let Strict(v) = map.next_value()?;
+                            top.rest.insert(key, v);
+                        }
+                    }
+                }
+                Ok(top)
+            }
+        }
+        d.deserialize_map(V)
+    }
+}
+
+/// A list of `[x, y]` points.
+struct Polygon(Vec<Point>);
+
+impl<'de> Deserialize<'de> for Polygon {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Polygon, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = Polygon;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a list of points")
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Polygon, A::Error> {
+                let mut pts = Vec::with_capacity(seq.size_hint().unwrap_or(0).min(1 << 20));
+                while let Some([x, y]) = seq.next_element::<[f64; 2]>()? {
+                    pts.push(Point::new(x, y));
+                }
+                Ok(Polygon(pts))
+            }
+        }
+        d.deserialize_seq(V)
+    }
+}
+
+/// A list of arcs, each read from its own small value by [`walk::arc`].
+struct Boundary(Vec<Arc>);
+
+impl<'de> Deserialize<'de> for Boundary {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Boundary, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = Boundary;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a list of arcs")
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Boundary, A::Error> {
+                let mut arcs = Vec::with_capacity(seq.size_hint().unwrap_or(0).min(1 << 20));
+                while let Some(Strict(v)) = seq.next_element()? {
+                    // The place is only for the message, which this reading never shows.
+                    arcs.push(walk::arc(&v, "").map_err(|_| give_up())?);
+                }
+                Ok(Boundary(arcs))
+            }
+        }
+        d.deserialize_seq(V)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::read::json::walk::input_from_value;
+
+    /// The careful reading alone, as every file was read before this one existed.
+    fn careful(bytes: &[u8]) -> Option<PartInput> {
+        let Strict(v) = serde_json::from_slice(bytes).ok()?;
+        input_from_value(&v, "p").ok()
+    }
+
+    fn files() -> Vec<Vec<u8>> {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+        let mut out = Vec::new();
+        for dir in ["../../examples", "tests/data/bad"] {
+            for e in std::fs::read_dir(root.join(dir)).unwrap() {
+                let p = e.unwrap().path();
+                if p.extension().is_some_and(|x| x == "json") {
+                    out.push(std::fs::read(p).unwrap());
+                }
+            }
+        }
+        out.push(br#"{"name": "h", "polygon": [[0,0],[4,0],[4,4],[0,4]], "holes": [{"polygon": [[1,1],[2,1],[2,2]]}], "center_of_mass": [2, 2.5], "units": "mm"}"#.to_vec());
+        out.push(br#"{"polygon": [[0,0],[1,0],[0,1]], "polygon": [[0,0],[2,0],[0,2]]}"#.to_vec());
+        out.push(br#"{"polygon": [[0,0],[1,0],[0,1]], "boundary": []}"#.to_vec());
+        out.push(br#"{"polygon": [[0,0],[1,0,5],[0,1]]}"#.to_vec());
+        out.push(br#"{"polygon": [[0,0],[1e400,0],[0,1]]}"#.to_vec());
+        out.push(br#"{"name": 3, "polygon": [[0,0],[1,0],[0,1]]}"#.to_vec());
+        out.push(br#"{"x": {"a": 1, "a": 2}, "polygon": [[0,0],[1,0],[0,1]]}"#.to_vec());
+        out
+    }
+
+    #[test]
+    fn both_readings_take_the_same_files_to_the_same_part() {
+        let mut taken = 0;
+        let mut tried = 0;
+        for f in files() {
+            // The file, and mutations of it: a byte dropped, a digit made a letter, a
+            // bracket doubled, at every 7th place.
+            let mut variants = vec![f.clone()];
+            for i in (0..f.len()).step_by(7) {
+                let mut a = f.clone();
+                a.remove(i);
+                variants.push(a);
+                let mut b = f.clone();
+                if b[i].is_ascii_digit() {
+                    b[i] = b'x';
+                    variants.push(b);
+                }
+                let mut c = f.clone();
+                c.insert(i, b'[');
+                variants.push(c);
+            }
+            for v in variants {
+                tried += 1;
+                let fast = input(&v, "p");
+                let slow = careful(&v);
+                if let Some(x) = &fast {
+                    taken += 1;
+                    assert_eq!(Some(x), slow.as_ref(), "{}", String::from_utf8_lossy(&v));
+                }
+                // What the careful reading takes, the fast one takes too (else a valid
+                // file would pay for two readings).
+                if slow.is_some() {
+                    assert!(fast.is_some(), "{}", String::from_utf8_lossy(&v));
+                }
+            }
+        }
+        assert!(taken > 20 && tried > 1000, "{taken} of {tried}");
+    }
+}
