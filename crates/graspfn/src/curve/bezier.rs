@@ -28,6 +28,20 @@ fn lerp3(a: [f64; 3], b: [f64; 3], s: f64, t: f64) -> [f64; 3] {
     ]
 }
 
+/// Runs `f` on a copy of the control points, on the stack (a copy on the heap per
+/// evaluation cost a tenth of a 10⁵-arc part's analysis); a longer curve than any the
+/// reader takes falls back to the heap.
+fn with_scratch<R>(ctrl: &[[f64; 3]], f: impl FnOnce(&mut [[f64; 3]]) -> R) -> R {
+    let mut stack = [[0.0; 3]; 2 * crate::curve::arc::MAX_DEGREE + 2];
+    if ctrl.len() <= stack.len() {
+        let b = &mut stack[..ctrl.len()];
+        b.copy_from_slice(ctrl);
+        f(b)
+    } else {
+        f(&mut ctrl.to_vec())
+    }
+}
+
 impl RationalBezier {
     /// `H(t)` and `H'(t)` by de Casteljau's algorithm.
     pub fn eval_deriv(&self, t: f64) -> ([f64; 3], [f64; 3]) {
@@ -35,20 +49,21 @@ impl RationalBezier {
         if n == 1 {
             return (self.ctrl[0], [0.0; 3]);
         }
-        let mut b: Vec<[f64; 3]> = self.ctrl.clone();
-        let s = 1.0 - t;
-        for r in 1..n - 1 {
-            for i in 0..n - r {
-                b[i] = lerp3(b[i], b[i + 1], s, t);
+        with_scratch(&self.ctrl, |b| {
+            let s = 1.0 - t;
+            for r in 1..n - 1 {
+                for i in 0..n - r {
+                    b[i] = lerp3(b[i], b[i + 1], s, t);
+                }
             }
-        }
-        let d = (n - 1) as f64;
-        let h1 = [
-            d * (b[1][0] - b[0][0]),
-            d * (b[1][1] - b[0][1]),
-            d * (b[1][2] - b[0][2]),
-        ];
-        (lerp3(b[0], b[1], s, t), h1)
+            let d = (n - 1) as f64;
+            let h1 = [
+                d * (b[1][0] - b[0][0]),
+                d * (b[1][1] - b[0][1]),
+                d * (b[1][2] - b[0][2]),
+            ];
+            (lerp3(b[0], b[1], s, t), h1)
+        })
     }
 
     /// The point and the (unnormalised) tangent direction `N(t) = P'(t)·W(t)²`.
@@ -74,15 +89,16 @@ impl RationalBezier {
         let n = self.ctrl.len();
         let mut left = Vec::with_capacity(n);
         let mut right = vec![[0.0; 3]; n];
-        let mut b = self.ctrl.clone();
-        let s = 1.0 - t;
-        for r in 0..n {
-            left.push(b[0]);
-            right[n - 1 - r] = b[n - 1 - r];
-            for i in 0..n - 1 - r {
-                b[i] = lerp3(b[i], b[i + 1], s, t);
+        with_scratch(&self.ctrl, |b| {
+            let s = 1.0 - t;
+            for r in 0..n {
+                left.push(b[0]);
+                right[n - 1 - r] = b[n - 1 - r];
+                for i in 0..n - 1 - r {
+                    b[i] = lerp3(b[i], b[i + 1], s, t);
+                }
             }
-        }
+        });
         (
             RationalBezier { ctrl: left },
             RationalBezier { ctrl: right },

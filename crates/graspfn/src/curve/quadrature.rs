@@ -17,14 +17,11 @@ pub fn arc_length(b: &RationalBezier) -> f64 {
 /// distance (to the integrand's power). Refining below it is futile.
 pub const NOISE: f64 = 64.0 * f64::EPSILON;
 
-/// Nodes and weights of 16-point Gauss–Legendre on `[0, 1]`, by Newton's method on the
+/// Nodes and weights of `n`-point Gauss–Legendre on `[0, 1]`, by Newton's method on the
 /// Legendre polynomial.
-fn gl16() -> &'static [(f64, f64); 16] {
-    static TABLE: std::sync::OnceLock<[(f64, f64); 16]> = std::sync::OnceLock::new();
-    TABLE.get_or_init(|| {
-        let n = 16;
-        let mut out = [(0.0, 0.0); 16];
-        for (i, slot) in out.iter_mut().enumerate() {
+fn gl_nodes(n: usize) -> Vec<(f64, f64)> {
+    (0..n)
+        .map(|i| {
             let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
             let mut dp = 0.0;
             for _ in 0..100 {
@@ -42,23 +39,39 @@ fn gl16() -> &'static [(f64, f64); 16] {
                 }
             }
             let w = 2.0 / ((1.0 - x * x) * dp * dp);
-            *slot = (0.5 * (1.0 - x), 0.5 * w);
+            (0.5 * (1.0 - x), 0.5 * w)
+        })
+        .collect()
+}
+
+/// The tables of 1- to 16-point Gauss–Legendre.
+fn gl(n: usize) -> &'static [(f64, f64)] {
+    static TABLES: std::sync::OnceLock<Vec<Vec<(f64, f64)>>> = std::sync::OnceLock::new();
+    &TABLES.get_or_init(|| (0..=16).map(gl_nodes).collect())[n.clamp(1, 16)]
+}
+
+/// `k`-point Gauss–Legendre of `f` over `[a, b]` (`k ≤ 16`), exact for polynomials of
+/// degree up to `2k − 1`: a polynomial integrand needs no more points than that.
+pub fn gauss_legendre_k<const K: usize>(
+    f: &dyn Fn(f64) -> [f64; K],
+    a: f64,
+    b: f64,
+    k: usize,
+) -> [f64; K] {
+    let mut s = [0.0; K];
+    let h = b - a;
+    for &(x, w) in gl(k) {
+        let v = f(a + h * x);
+        for j in 0..K {
+            s[j] += w * h * v[j];
         }
-        out
-    })
+    }
+    s
 }
 
 /// 16-point Gauss–Legendre of `f` over `[a, b]`, exact for polynomials of degree up to 31.
 pub fn gauss_legendre<const K: usize>(f: &dyn Fn(f64) -> [f64; K], a: f64, b: f64) -> [f64; K] {
-    let mut s = [0.0; K];
-    let h = b - a;
-    for &(x, w) in gl16() {
-        let v = f(a + h * x);
-        for k in 0..K {
-            s[k] += w * h * v[k];
-        }
-    }
-    s
+    gauss_legendre_k(f, a, b, 16)
 }
 
 /// Adaptive Gauss–Legendre over `[0, 1]`: halves until two levels agree to

@@ -9,14 +9,14 @@
 //!
 //! For a curved arc the integrands are those of its parametrisation. A polynomial arc of
 //! degree `n ≤ 10` gives polynomial integrands of degree at most `3n − 1 ≤ 29`, which
-//! 16-point Gauss–Legendre integrates exactly (it is exact to degree 31). Rational arcs
+//! `⌈3n/2⌉`-point Gauss–Legendre integrates exactly (16 points for degree 10: exact to 31). Rational arcs
 //! and circular arcs (integrated in their angle) are integrated adaptively, halving
 //! until two levels agree to `1e-13` of the integral, or to the rounding noise of the
 //! integrand ([`NOISE`](crate::curve::quadrature::NOISE) times the arc's distance from the origin to the integrand's
 //! power): that is the stated accuracy.
 
 use crate::curve::arc::{Arc, RationalBezier};
-use crate::curve::quadrature::{adaptive, gauss_legendre, NOISE};
+use crate::curve::quadrature::{adaptive, gauss_legendre_k, NOISE};
 use crate::geom::{Point, Vec2};
 use crate::part::boundary::{Loop, Part};
 use crate::part::frame::Frame;
@@ -70,7 +70,10 @@ pub fn arc_moments(a: &Arc, o: Point) -> (f64, Vec2) {
                 f(p, n / (w * w))
             };
             if b.is_polynomial() {
-                gauss_legendre(&|t| g(b, t), 0.0, 1.0)
+                // Degree n: the integrands have degree at most 3n − 1, which ⌈3n/2⌉
+                // points integrate exactly (5 for a cubic, not 16).
+                let n = b.ctrl.len() - 1;
+                gauss_legendre_k(&|t| g(b, t), 0.0, 1.0, (3 * n).div_ceil(2).max(1))
             } else {
                 // Balanced pieces, each integrated to the rounding of its own coordinates
                 // (about `o`): the tolerance is the integrand's, whatever the weights.
@@ -145,6 +148,7 @@ pub fn region_moments_in(part: &Part, frame: &Frame) -> (f64, Point) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::curve::quadrature::gauss_legendre;
     use crate::part::LoopInput;
 
     #[test]
