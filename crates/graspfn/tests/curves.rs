@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::curves::{random_curved_part, BruteCurves, TPart};
+use common::curves::{bezier_part, lobes, random_curved_part, BruteCurves, TPart};
 use common::{angle_dist, simulate, spread, ORuns};
 use graspfn::extrema::Kind;
 use graspfn::geom::{Point, Vec2};
@@ -279,6 +279,106 @@ fn a_flower_of_a_hundred_thousand_cubics_keeps_its_symmetry() {
             }
         }
         assert!((a.squeeze.symmetry - PI / 5.0).abs() < 1e-9);
+    }
+}
+
+/// Issue 15: a smooth curve as drawing programs write it, the three-lobed curve
+/// `r = 1000 (1 + 0.05 cos 3t)` of 500 to 3000 tangent-continuous cubics with its
+/// coordinates written to 6 or 9 decimals (kinks of `10⁻¹⁰` to `10⁻⁶` rad at every joint,
+/// half of them reflex, bridged in place by `hull::bridge`), against the oracle of the
+/// rounded curve itself: as many extrema, each where the oracle's `d'` (or `r'`) changes
+/// sign within `1e-7°` of it, the right way for its kind, each within `1e-7°` of one of
+/// the oracle's, and with the oracle's value; and the independent check passes.
+#[test]
+fn a_smooth_curve_with_rounded_coordinates_matches_the_oracle() {
+    let eps = 1e-7 * DEG;
+    for n in [500, 1000, 3000] {
+        for digits in [6, 9] {
+            let tp = lobes(n, Some(digits));
+            let part = bezier_part(&tp);
+            let a = analyze(&part).expect("analysis");
+            assert!(
+                graspfn::verify::check(&part, &a).is_ok(),
+                "n {n}, {digits} decimals"
+            );
+            let brute = BruteCurves::new(tp.curves.clone(), a.center_of_mass, 8);
+            for (radius, lib) in [(false, &a.diameter), (true, &a.radius)] {
+                let what = format!("n {n}, {digits} decimals, radius {radius}");
+                let oracle = brute.extrema(radius, 720);
+                assert_eq!(lib.extrema.len(), oracle.len(), "{what}: {:?}", lib.extrema);
+                for &(t, is_max) in &oracle {
+                    let e = lib
+                        .extrema
+                        .iter()
+                        .min_by(|x, y| {
+                            angle_dist(x.angle, t, lib.period)
+                                .total_cmp(&angle_dist(y.angle, t, lib.period))
+                        })
+                        .expect("extrema");
+                    assert!(angle_dist(e.angle, t, lib.period) < eps, "{what}: {t}");
+                    assert_eq!(e.kind == Kind::Max, is_max, "{what}: {t}");
+                }
+                for e in &lib.extrema {
+                    let (before, after) = (
+                        brute.slope(radius, e.angle - eps),
+                        brute.slope(radius, e.angle + eps),
+                    );
+                    assert!(
+                        (before > 0.0) != (after > 0.0) && (before > 0.0) == (e.kind == Kind::Max),
+                        "{what}: extremum at {:.9}° ({before:e}, {after:e})",
+                        e.angle / DEG
+                    );
+                    let v = if radius {
+                        brute.r(e.angle)
+                    } else {
+                        brute.d(e.angle)
+                    };
+                    assert!((e.value - v).abs() < part.tolerance.value, "{what}: value");
+                }
+            }
+        }
+    }
+}
+
+/// Issue 15: rounding moves the three-lobed curve's extrema by no more than the rounding
+/// does. A coordinate moves by at most `½·10⁻ᵈ`, a point by at most `e = 10⁻ᵈ/√2`, so `d`
+/// by at most `2e`, and `r` by as much (the center of mass moves by at most `e` too). A
+/// control arm, at least `950·(2π/n)/3 ≈ 1990/n` long, turns by at most `n·10⁻ᵈ/1990`, a
+/// support point moves along its tangent by the radius of curvature (at most 1805) times
+/// that, `d'` by twice that, and an extremum by that over `|d''|` (at least 289 here, `r''`
+/// at least 315): at most `n·10⁻ᵈ/150`, and each analysis certifies its angles to `1e-10`.
+/// The extrema are as many and of the same kinds: no joint sits at an extremum's contact
+/// (see `lobes`).
+#[test]
+fn rounding_moves_a_smooth_curves_extrema_no_more_than_the_rounding_does() {
+    for n in [500, 1000, 3000, 10_000] {
+        let full = analyze(&bezier_part(&lobes(n, None))).expect("analysis");
+        for digits in [6, 9] {
+            let a = analyze(&bezier_part(&lobes(n, Some(digits)))).expect("analysis");
+            let unit = 10f64.powi(-(digits as i32));
+            let (angle, value) = (n as f64 * unit / 150.0 + 2e-10, 2.0 * unit);
+            for (x, y) in [(&full.diameter, &a.diameter), (&full.radius, &a.radius)] {
+                let what = format!("n {n}, {digits} decimals");
+                assert_eq!(x.extrema.len(), y.extrema.len(), "{what}");
+                for e in &x.extrema {
+                    // The lists are circular: one at 0 may be sorted last in the other.
+                    let f = y
+                        .extrema
+                        .iter()
+                        .min_by(|f, g| {
+                            angle_dist(e.angle, f.angle, x.period)
+                                .total_cmp(&angle_dist(e.angle, g.angle, x.period))
+                        })
+                        .expect("extrema");
+                    assert_eq!(e.kind, f.kind, "{what}");
+                    assert!(
+                        angle_dist(e.angle, f.angle, x.period) <= angle,
+                        "{what}: {e:?} {f:?}"
+                    );
+                    assert!((e.value - f.value).abs() <= value, "{what}: {e:?} {f:?}");
+                }
+            }
+        }
     }
 }
 

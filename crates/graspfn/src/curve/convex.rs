@@ -18,7 +18,7 @@
 
 use crate::curve::bernstein::{error_bound, Bernstein};
 use crate::curve::dd::{Dd, DD_EPSILON};
-use crate::curve::piece::{Circle, ParamMap, Source};
+use crate::curve::piece::{Circle, Source};
 use crate::curve::rect::Rect;
 use crate::curve::RationalBezier;
 use crate::geom::{Point, Vec2};
@@ -72,6 +72,10 @@ pub struct ConvexArc {
     hodo_err: f64,
     /// A bound on the rounding of the curve's points and sub-curves.
     point_err: f64,
+    /// A bound on the speed `|P'| = |N| / W²` over the whole arc: the hodograph's
+    /// coefficients (and its rounding) over the smallest weight squared (Bernstein
+    /// coefficients bound the polynomial; the weights are positive).
+    speed_max: f64,
 }
 
 impl PartialEq for ConvexArc {
@@ -115,6 +119,8 @@ impl ConvexArc {
         // Points and sub-curves by de Casteljau (convex combinations, one rounding per
         // level), projected: `control_box` adds its own ulps.
         let point_err = 2.0 * (n as f64 + 1.0) * eps * (xy / wmin.max(f64::MIN_POSITIVE));
+        let speed_max = std::f64::consts::SQRT_2 * (hmax + hodo_err) * (1.0 + 8.0 * eps)
+            / (wmin * wmin).max(f64::MIN_POSITIVE);
         ConvexArc {
             bez,
             hodo,
@@ -125,22 +131,13 @@ impl ConvexArc {
             curvature: std::sync::OnceLock::new(),
             hodo_err,
             point_err,
+            speed_max,
         }
     }
 
     /// The arc over `[a, b]` of its parameter.
     pub fn sub(&self, a: f64, b: f64) -> ConvexArc {
-        let source = match self.source.map {
-            ParamMap::Affine { s0, s1 } => Source {
-                map: ParamMap::Affine {
-                    s0: s0 + (s1 - s0) * a,
-                    s1: s0 + (s1 - s0) * b,
-                },
-                ..self.source
-            },
-            ParamMap::Angle { .. } => self.source,
-        };
-        ConvexArc::new(self.bez.sub(a, b), self.circle, source)
+        ConvexArc::new(self.bez.sub(a, b), self.circle, self.source.over(a, b))
     }
 
     /// The point and tangent direction at `t`.
@@ -198,27 +195,28 @@ impl ConvexArc {
     /// [`ConvexArc::tangent_bracket`], stopping once the interval is narrower than
     /// `width` (a coarse bracket is enough where the pair function is far from zero).
     pub fn tangent_bracket_to(&self, tau: Vec2, lo: f64, hi: f64, width: f64) -> (f64, f64) {
-        // Newton's method on τ × N(t) from the middle, then a bracket of certain signs
-        // around its estimate: a few evaluations where the safeguarded search below
-        // takes dozens. Where it fails (near an end, a flat stretch), the search decides.
+        self.tangent_bracket_from(tau, lo, hi, 0.5 * (lo + hi), width, 0.0)
+    }
+
+    /// [`ConvexArc::tangent_bracket_to`] with Newton's method started at `start` in
+    /// `[lo, hi]` (a good guess saves most of its steps: along a stretch of an arc the
+    /// tangent's angle is nearly affine in the parameter) and stopped once a step is below
+    /// `enough`; at most an eighth of `width`, that changes nothing but the bracket's
+    /// middle, since the bracket reaches half of `width` on either side of it anyway.
+    pub fn tangent_bracket_from(
+        &self,
+        tau: Vec2,
+        lo: f64,
+        hi: f64,
+        start: f64,
+        width: f64,
+        enough: f64,
+    ) -> (f64, f64) {
+        // Newton's method on τ × N(t), then a bracket of certain signs around its
+        // estimate: a few evaluations where the safeguarded search below takes dozens.
+        // Where it fails (near an end, a flat stretch), the search decides.
         if hi > lo {
-            let mut t = 0.5 * (lo + hi);
-            let mut step = hi - lo;
-            for _ in 0..6 {
-                let n = self.tangent(t);
-                let dn = Vec2::new(self.dhodo[0].eval(t), self.dhodo[1].eval(t));
-                let g = tau.cross(n);
-                let dg = tau.cross(dn);
-                if dg.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
-                    break;
-                }
-                let next = (t - g / dg).clamp(lo, hi);
-                step = (next - t).abs();
-                t = next;
-                if step <= 4.0 * f64::EPSILON * t.abs().max(1e-300) {
-                    break;
-                }
-            }
+            let (t, step) = self.newton_tangent(tau, lo, hi, start.clamp(lo, hi), enough);
             let mut h = (4.0 * step)
                 .max(8.0 * f64::EPSILON * t.abs().max(f64::MIN_POSITIVE))
                 .max(0.5 * width);
@@ -286,6 +284,88 @@ impl ConvexArc {
             }
         }
         (a, b)
+    }
+
+    /// Newton's method on `τ × N(t)` from `start`, kept inside `[lo, hi]`, until a step is
+    /// below `enough` or rounding: the estimate of the parameter whose tangent points along
+    /// `τ`, and the last step (not a certified bracket: [`ConvexArc::tangent_bracket_to`]
+    /// makes one around it).
+    fn newton_tangent(&self, tau: Vec2, lo: f64, hi: f64, start: f64, enough: f64) -> (f64, f64) {
+        let mut t = start;
+        let mut step = hi - lo;
+        for _ in 0..6 {
+            let n = self.tangent(t);
+            let dn = Vec2::new(self.dhodo[0].eval(t), self.dhodo[1].eval(t));
+            let g = tau.cross(n);
+            let dg = tau.cross(dn);
+            if dg.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+                break;
+            }
+            let next = (t - g / dg).clamp(lo, hi);
+            step = (next - t).abs();
+            t = next;
+            if step <= 4.0 * f64::EPSILON * t.abs().max(1e-300) || step <= enough {
+                break;
+            }
+        }
+        (t, step)
+    }
+
+    /// The parameter within `[lo, hi]` (which holds it) where the tangent points along
+    /// `τ`, by Newton's method from `start`: where an arc is cut, not a certified bracket.
+    pub fn tangent_param(&self, tau: Vec2, lo: f64, hi: f64, start: f64) -> f64 {
+        if hi > lo {
+            self.newton_tangent(tau, lo, hi, start.clamp(lo, hi), 0.0).0
+        } else {
+            lo
+        }
+    }
+
+    /// A certified enclosure of the support value `h(u) = max_t P(t)·u` over the arc in
+    /// the direction `u = (τ_y, −τ_x)` (the outward normal where the tangent points along
+    /// `τ`), given a bracket `[t0, t1]` that holds the parameter of that tangent
+    /// ([`ConvexArc::tangent_bracket`]).
+    ///
+    /// A support value is stationary in the parameter, and this enclosure uses it: with
+    /// `t_m` the bracket's middle, `P(t_m)·u ≤ h(u)` because `h` is a maximum; and the
+    /// chord from `P(t_m)` to the support point points within the arc's tangents over the
+    /// bracket (a convex arc turning by less than a half turn), each within the angle `θ`
+    /// of `τ` that the tangents at the bracket's ends bound (the tangent turns monotonically
+    /// through `τ`), so `h(u) − P(t_m)·u ≤ |chord| sin θ`, the chord no longer than half the
+    /// bracket's width times the largest speed. The excess is quadratic in the bracket's
+    /// width (`θ` shrinks with it too), where the box of the bracket's points dotted with
+    /// `u` is linear in it: a bracket to `10⁻⁶` of the parameter gives the support value
+    /// to the rounding of one point.
+    pub fn support_range(&self, tau: Vec2, (t0, t1): (f64, f64)) -> (f64, f64) {
+        let eps = f64::EPSILON;
+        let u = Vec2::new(tau.y, -tau.x);
+        let (ux, uy) = (u.x.abs(), u.y.abs());
+        let p = self.bez.point(0.5 * (t0 + t1));
+        let v = p.x * u.x + p.y * u.y;
+        // The point's rounding (de Casteljau and the projection), then two products and
+        // a sum.
+        let eval = (self.point_err + 2.0 * eps * p.x.abs().max(p.y.abs())) * (ux + uy)
+            + 3.0 * eps * ((p.x * u.x).abs() + (p.y * u.y).abs());
+        let excess = if t0 < t1 {
+            let chord = 0.5 * (t1 - t0) * self.speed_max;
+            let tau1 = tau.x.abs() + tau.y.abs();
+            let tau_len = tau.hypot() * (1.0 - 4.0 * eps);
+            let sin_at = |t: f64| -> f64 {
+                let n = self.tangent(t);
+                let cross = tau1 * self.hodo_err + 4.0 * eps * tau1 * (n.x.abs() + n.y.abs());
+                let len = n.hypot() * (1.0 - 4.0 * eps) - std::f64::consts::SQRT_2 * self.hodo_err;
+                if len > 0.0 {
+                    ((tau.cross(n).abs() + cross) / (len * tau_len)).min(1.0)
+                } else {
+                    1.0
+                }
+            };
+            chord * (1.0 + 4.0 * eps) * sin_at(t0).max(sin_at(t1))
+        } else {
+            0.0
+        };
+        let e = eval * (1.0 + 8.0 * eps) + 4.0 * eps * v.abs();
+        (v - e, v + e + excess * (1.0 + 8.0 * eps))
     }
 
     /// A box that holds the arc over the parameters `[a, b]`.

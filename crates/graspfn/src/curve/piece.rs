@@ -63,6 +63,21 @@ pub enum ParamMap {
 }
 
 impl Source {
+    /// The source of the piece's part over its parameters `[a, b]`, reparametrised to
+    /// `[0, 1]` (a circular loop arc's angular map is the same for every part).
+    pub fn over(&self, a: f64, b: f64) -> Source {
+        match self.map {
+            ParamMap::Affine { s0, s1 } => Source {
+                map: ParamMap::Affine {
+                    s0: s0 + (s1 - s0) * a,
+                    s1: s0 + (s1 - s0) * b,
+                },
+                ..*self
+            },
+            ParamMap::Angle { .. } => *self,
+        }
+    }
+
     /// The file's parameter for the piece's parameter `t` at point `p`.
     pub fn file_param(&self, t: f64, p: Point) -> f64 {
         let s = match self.map {

@@ -11,7 +11,11 @@
 //!
 //! The leaves are the boundary's *convex runs*: maximal chains of straight and convex
 //! pieces, turning left at every corner, that close with their chord into a convex
-//! curve (total turning `2π`, every turn non-negative). Concave pieces never touch the
+//! curve (total turning `2π`, every turn non-negative). A corner that turns back by a
+//! hair between two convex pieces (a near-G1 joint, as rounded coordinates leave at every
+//! joint of a smooth curve) does not end a run: it is bridged in place by its bitangent
+//! ([`crate::hull::bridge`]), so that a smooth convex curve drawn with rounded coordinates
+//! is still one run. Concave pieces never touch the
 //! hull (a smooth point of a right-turning arc is crossed by its own tangent), so they
 //! only contribute their end points, which the neighbouring runs already hold; a
 //! left-turning corner between two concave pieces is a leaf of its own. Leaves are merged
@@ -22,6 +26,7 @@ use crate::curve::convex::ConvexArc;
 use crate::curve::piece::{Bend, Piece};
 use crate::curve::rect::Rect;
 use crate::geom::{dir_deriv, lift_into, orient, Point, Vec2, TURN};
+use crate::hull::bridge::{near_g1_bridge, Bridge, NEAR_G1};
 use crate::hull::feature::{Edge, Hull, Normals};
 use crate::pair::{
     drop_slivers, pair_runs, push_run, quick_sign, run_end, Relation, Run, Span, Support,
@@ -429,42 +434,149 @@ const SMOOTH: f64 = 1e-9;
 
 /// The convex hull of a closed counterclockwise boundary of pieces.
 pub fn curved_hull(pieces: &[Piece], tol: &Tolerance) -> Hull {
+    let mut leaves = leaves(pieces, tol);
+    let chain = if leaves.len() == 1 {
+        leaves.pop().expect("one leaf")
+    } else {
+        merge_all(&leaves, tol)
+    };
+    hull_of_chain(&chain)
+}
+
+/// The leaves of the divide-and-conquer merge: the whole boundary as one closed convex
+/// chain where it is one convex run (every joint turning left, smooth to rounding, or
+/// bridged, and one turn in all: one linear pass), else its convex runs.
+fn leaves(pieces: &[Piece], tol: &Tolerance) -> Vec<Chain> {
     let n = pieces.len();
     let eligible = |p: &Piece| match p {
         Piece::Segment { .. } => true,
         Piece::Curve(c) => c.bend == Bend::Convex,
     };
-    let hedge = |p: &Piece| -> HEdge {
-        match p {
-            Piece::Segment { from, to, .. } => HEdge::Seg(*from, *to),
-            Piece::Curve(c) => {
-                HEdge::Arc(Box::new(ConvexArc::new(c.bez.clone(), c.circle, c.source)))
-            }
-        }
-    };
-    let corner = |i: usize| -> f64 {
-        let a = pieces[i].end_tangent();
-        let b = pieces[(i + 1) % n].start_tangent();
-        turn(a, b)
-    };
+    // The turn at every joint, once (joint `i` ends piece `i`).
+    let corners: Vec<f64> = (0..n)
+        .map(|i| turn(pieces[i].end_tangent(), pieces[(i + 1) % n].start_tangent()))
+        .collect();
     let piece_turn = |p: &Piece| -> f64 {
         match p {
             Piece::Segment { .. } => 0.0,
             Piece::Curve(c) => turn(c.bez.end_tangent(false), c.bez.end_tangent(true)),
         }
     };
+    // Near-G1 reflex joints between convex pieces, bridged in place (see
+    // [`near_g1_bridge`]): a run goes on through them.
+    let bridges: Vec<Option<Bridge>> = (0..n)
+        .map(|i| {
+            let c = corners[i];
+            if n < 3 || !(-NEAR_G1..-SMOOTH).contains(&c) {
+                return None;
+            }
+            match (&pieces[i], &pieces[(i + 1) % n]) {
+                (Piece::Curve(a), Piece::Curve(b))
+                    if a.bend == Bend::Convex && b.bend == Bend::Convex =>
+                {
+                    near_g1_bridge(a, b)
+                }
+                _ => None,
+            }
+        })
+        .collect();
+    let joints = Joints {
+        corners: &corners,
+        bridges: &bridges,
+    };
     // One convex run around the whole boundary: the boundary is its own hull.
-    if pieces.iter().all(eligible) && (0..n).all(|i| corner(i) >= -SMOOTH) {
+    if pieces.iter().all(eligible) && (0..n).all(|i| joints.left(i)) {
         let total: f64 = pieces.iter().map(piece_turn).sum::<f64>()
-            + (0..n).map(|i| corner(i).max(0.0)).sum::<f64>();
+            + (0..n).map(|i| joints.turning(i)).sum::<f64>();
         if (total - TURN).abs() < 1e-6 {
-            let chain = clean(pieces.iter().map(hedge).collect(), tol);
-            return hull_of_chain(&chain);
+            let all: Vec<usize> = (0..n).collect();
+            return vec![clean(run_edges(pieces, &all, &bridges, true), tol)];
         }
     }
-    let leaves = convex_runs(pieces, &eligible, &hedge, &corner, &piece_turn, tol);
-    let chain = merge_all(&leaves, tol);
-    hull_of_chain(&chain)
+    convex_runs(pieces, &eligible, &joints, &piece_turn, tol)
+}
+
+/// The joints of a boundary: the turn at each (joint `i` ends piece `i`), and the
+/// near-G1 reflex joints bridged in place.
+struct Joints<'a> {
+    corners: &'a [f64],
+    bridges: &'a [Option<Bridge>],
+}
+
+impl Joints<'_> {
+    /// Whether a run may go on through joint `i`: it turns left, is smooth to rounding, or
+    /// is bridged.
+    fn left(&self, i: usize) -> bool {
+        self.corners[i] >= -SMOOTH || self.bridges[i].is_some()
+    }
+
+    /// The turn that joint `i` adds to a run's turning: its own where bridged (the
+    /// bridged chain turns back by the joint's `δ` along the cut-off stretches), none
+    /// where it turns right within rounding.
+    fn turning(&self, i: usize) -> f64 {
+        let c = self.corners[i];
+        if self.bridges[i].is_some() {
+            c
+        } else {
+            c.max(0.0)
+        }
+    }
+}
+
+/// The edges of the consecutive pieces `run` (indices in boundary order), with every
+/// bridged joint between two of them cut to its bitangent; `closed`: the run is the whole
+/// boundary, and its last joint, back to the first piece, is inside it too.
+fn run_edges(
+    pieces: &[Piece],
+    run: &[usize],
+    bridges: &[Option<Bridge>],
+    closed: bool,
+) -> Vec<HEdge> {
+    let n = pieces.len();
+    let k = run.len();
+    let mut edges: Vec<HEdge> = Vec::with_capacity(k + 8);
+    let mut first_start: Option<Point> = None;
+    for (j, &i) in run.iter().enumerate() {
+        let before = if j > 0 || closed {
+            bridges[(i + n - 1) % n]
+        } else {
+            None
+        };
+        let after = if j + 1 < k || closed {
+            bridges[i]
+        } else {
+            None
+        };
+        let e = match &pieces[i] {
+            Piece::Segment { from, to, .. } => HEdge::Seg(*from, *to),
+            Piece::Curve(c) => {
+                let (t0, t1) = (before.map_or(0.0, |b| b.tb), after.map_or(1.0, |b| b.ta));
+                let source = if t0 > 0.0 || t1 < 1.0 {
+                    c.source.over(t0, t1)
+                } else {
+                    c.source
+                };
+                HEdge::Arc(Box::new(ConvexArc::new(
+                    c.bez.sub(t0, t1),
+                    c.circle,
+                    source,
+                )))
+            }
+        };
+        if before.is_some() {
+            match edges.last() {
+                // The bitangent, from where the piece before was cut to where this one is.
+                Some(prev) => edges.push(HEdge::Seg(prev.end(), e.start())),
+                None => first_start = Some(e.start()),
+            }
+        }
+        edges.push(e);
+    }
+    if let (Some(start), Some(last)) = (first_start, edges.last()) {
+        // The closed run's last joint, back to the first piece.
+        edges.push(HEdge::Seg(last.end(), start));
+    }
+    edges
 }
 
 /// The leaves: convex runs closed by their chords, and left-turning corners between
@@ -472,17 +584,17 @@ pub fn curved_hull(pieces: &[Piece], tol: &Tolerance) -> Hull {
 fn convex_runs(
     pieces: &[Piece],
     eligible: &dyn Fn(&Piece) -> bool,
-    hedge: &dyn Fn(&Piece) -> HEdge,
-    corner: &dyn Fn(usize) -> f64,
+    joints: &Joints,
     piece_turn: &dyn Fn(&Piece) -> f64,
     tol: &Tolerance,
 ) -> Vec<Chain> {
     let n = pieces.len();
+    let corner = |i: usize| joints.corners[i];
     // Start where a run must break: after an ineligible piece or a reflex corner.
     let s = (0..n)
         .find(|&i| {
             let prev = (i + n - 1) % n;
-            !eligible(&pieces[prev]) || !eligible(&pieces[i]) || corner(prev) < -SMOOTH
+            !eligible(&pieces[prev]) || !eligible(&pieces[i]) || !joints.left(prev)
         })
         .unwrap_or(0);
     let mut leaves = Vec::new();
@@ -492,7 +604,7 @@ fn convex_runs(
         if run.is_empty() {
             return;
         }
-        let mut edges: Vec<HEdge> = run.iter().map(|&i| hedge(&pieces[i])).collect();
+        let mut edges = run_edges(pieces, run, joints.bridges, false);
         let (a, b) = (pieces[run[0]].start(), pieces[run[run.len() - 1]].end());
         edges.push(HEdge::Seg(b, a));
         leaves.push(clean(edges, tol));
@@ -513,8 +625,8 @@ fn convex_runs(
             }
             continue;
         }
-        let extend = !run.is_empty() && corner(prev) >= -SMOOTH && {
-            let t = turning + corner(prev).max(0.0) + piece_turn(p);
+        let extend = !run.is_empty() && joints.left(prev) && {
+            let t = turning + joints.turning(prev) + piece_turn(p);
             in_convex_position(
                 pieces[run[0]].start(),
                 pieces[run[0]].start_tangent(),
@@ -524,7 +636,7 @@ fn convex_runs(
             )
         };
         if extend {
-            turning += corner(prev).max(0.0) + piece_turn(p);
+            turning += joints.turning(prev) + piece_turn(p);
             run.push(i);
         } else {
             close(&run, &mut leaves);
@@ -595,5 +707,87 @@ fn hull_of_chain(c: &Chain) -> Hull {
         edges,
         breaks,
         tangents,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::curve::piece::pieces_of_arcs;
+    use crate::curve::{Arc, RationalBezier};
+    use crate::geom::Vec2;
+    use crate::part::boundary::Part;
+    use crate::part::LoopInput;
+
+    /// The three-lobed curve `r = 1000 (1 + 0.05 cos 3t)` as `n` Hermite cubics, its
+    /// coordinates written to six decimals: kinks of about `10⁻⁷` rad at every joint, half
+    /// of them turning right.
+    fn rounded_lobes(n: usize) -> Part {
+        let c = |t: f64| {
+            let (r, dr) = (
+                1000.0 * (1.0 + 0.05 * (3.0 * t).cos()),
+                -150.0 * (3.0 * t).sin(),
+            );
+            let (s, co) = t.sin_cos();
+            (
+                Point::new(r * co, r * s),
+                Vec2::new(dr * co - r * s, dr * s + r * co),
+            )
+        };
+        let w = |p: Point| {
+            let r = |v: f64| format!("{v:.6}").parse::<f64>().expect("a number");
+            Point::new(r(p.x), r(p.y))
+        };
+        let h = TURN / n as f64;
+        let arcs = (0..n)
+            .map(|i| {
+                let ((p0, d0), (p3, d3)) = (c(i as f64 * h), c(((i + 1) % n) as f64 * h));
+                let ps = [p0, p0 + d0 * (h / 3.0), p3 - d3 * (h / 3.0), p3].map(w);
+                Arc::Bezier(RationalBezier::from_points(&ps))
+            })
+            .collect();
+        Part::new("lobes", None, LoopInput::Arcs(arcs), vec![], None).expect("valid")
+    }
+
+    /// Rounding leaves hundreds of reflex joints of `10⁻⁷` rad; bridged in place, the
+    /// convex curve is still one convex run, its own hull in one pass, not hundreds of
+    /// leaves merged pairwise over pairs of pieces whose support functions differ by
+    /// `10⁻¹²` (issue 15).
+    #[test]
+    fn a_rounded_smooth_convex_curve_is_one_convex_run() {
+        let part = rounded_lobes(600);
+        let pieces =
+            pieces_of_arcs(&part.outline.arcs, &part.outline.origin, "boundary").expect("pieces");
+        let n = pieces.len();
+        let reflex = (0..n)
+            .filter(|&i| {
+                turn(pieces[i].end_tangent(), pieces[(i + 1) % n].start_tangent()) < -SMOOTH
+            })
+            .count();
+        assert!(reflex > 100, "{reflex} reflex joints");
+        let leaves = leaves(&pieces, &part.tolerance);
+        assert_eq!(leaves.len(), 1);
+        // The chain is the hull: every boundary point within it, on its support lines.
+        let hull = hull_of_chain(&leaves[0]);
+        let segments = hull
+            .edges
+            .iter()
+            .filter(|e| matches!(e, Edge::Segment))
+            .count();
+        assert!(segments >= reflex, "{segments} bitangents");
+        for k in 0..3600 {
+            let phi = k as f64 / 3600.0 * TURN;
+            let u = crate::geom::dir(phi);
+            let brute = pieces
+                .iter()
+                .flat_map(|p| {
+                    let Piece::Curve(c) = p else {
+                        unreachable!("a curve")
+                    };
+                    (0..=8).map(move |j| c.bez.point(j as f64 / 8.0).to_vec2().dot(u))
+                })
+                .fold(f64::NEG_INFINITY, f64::max);
+            assert!(brute <= hull.support_value(phi) + 1e-9, "φ {phi}");
+        }
     }
 }

@@ -12,9 +12,11 @@
 //! | [`feature`] | the hull's types, its features and support queries |
 //! | [`polygon`] | the hull of a polygon (Melkman) |
 //! | [`curved`] | the hull of a curved boundary (convex runs merged, bitangents) |
+//! | [`bridge`] | near-G1 reflex joints bridged in place by their bitangents |
 //! | [`antipodal`] | antipodal feature pairs by rotating calipers |
 
 pub mod antipodal;
+pub mod bridge;
 pub mod curved;
 pub mod feature;
 pub mod polygon;

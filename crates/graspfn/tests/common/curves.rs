@@ -316,7 +316,11 @@ impl BruteCurves {
             if v < top - margin {
                 continue;
             }
-            cand.push(s[k].1);
+            // The best sample stands for the curve's maximum only where no bracket beside
+            // it holds one: a refined maximum ties with a sample near it to rounding where
+            // the support is flat, and the sample's place along the tangent, up to a
+            // sample's spacing off, would spoil the slope.
+            let mut refined = false;
             let g = |t: f64| c.eval(t).1.dot(u);
             for (lo, hi) in [(k.saturating_sub(1), k), (k, (k + 1).min(s.len() - 1))] {
                 let (mut a, mut b) = (s[lo].0, s[hi].0);
@@ -337,7 +341,11 @@ impl BruteCurves {
                         }
                     }
                     cand.push(c.point(0.5 * (a + b)));
+                    refined = true;
                 }
+            }
+            if !refined {
+                cand.push(s[k].1);
             }
         }
         cand.into_iter()
@@ -438,4 +446,59 @@ pub fn flower_curve(t: f64) -> (Point, Vec2) {
 /// regular pentagon.
 pub fn flower(n: usize) -> graspfn::Part {
     hermite_loop(n, flower_curve)
+}
+
+/// The three-lobed curve `r = 1000 (1 + 0.05 cos 3t)` of issue 15: its point and
+/// derivative at `t`. Convex, smooth, with the symmetry of the equilateral triangle.
+pub fn lobes_curve(t: f64) -> (Point, Vec2) {
+    let r = 1000.0 * (1.0 + 0.05 * (3.0 * t).cos());
+    let dr = -150.0 * (3.0 * t).sin();
+    (
+        Point::new(r * t.cos(), r * t.sin()),
+        Vec2::new(dr * t.cos() - r * t.sin(), dr * t.sin() + r * t.cos()),
+    )
+}
+
+/// The three-lobed curve as `n` tangent-continuous Hermite cubic arcs, each arc's last
+/// point the next one's first (the same double, the loop closed exactly too), and every
+/// coordinate written to `digits` decimals where given, as a drawing program writes them
+/// (through its decimal text, as a file carries it): kinks of about `10⁻ᵈⁱᵍⁱᵗˢ` over the
+/// control arm's length at every joint, half of them turning right. The joints are at
+/// `t = (i + ½)·2π/n`: for even `n` none sits where an extremum's contact does (a kink
+/// there is a vertex whose normals hold the extremum, and splits it into a minimum, a
+/// maximum and a minimum within the kink's width, as the rounded part really has).
+pub fn lobes(n: usize, digits: Option<usize>) -> TPart {
+    let h = TAU / n as f64;
+    let write = |p: Point| match digits {
+        Some(d) => {
+            let w = |v: f64| format!("{v:.d$}").parse::<f64>().expect("a number");
+            Point::new(w(p.x), w(p.y))
+        }
+        None => p,
+    };
+    let at = |i: usize| lobes_curve(((i % n) as f64 + 0.5) * h);
+    TPart {
+        curves: (0..n)
+            .map(|i| {
+                let ((p0, d0), (p3, d3)) = (at(i), at(i + 1));
+                let points = [p0, p0 + d0 * (h / 3.0), p3 - d3 * (h / 3.0), p3];
+                TCurve::Bez(points.map(write).to_vec(), vec![1.0; 4])
+            })
+            .collect(),
+    }
+}
+
+/// The validated part of a part made of Bézier test curves.
+pub fn bezier_part(tp: &TPart) -> graspfn::Part {
+    use graspfn::curve::{Arc, RationalBezier};
+    use graspfn::part::LoopInput;
+    let arcs = tp
+        .curves
+        .iter()
+        .map(|c| match c {
+            TCurve::Bez(p, w) => Arc::Bezier(RationalBezier::from_weighted(p, w)),
+            other => panic!("not a Bézier curve: {other:?}"),
+        })
+        .collect();
+    graspfn::Part::new("curve", None, LoopInput::Arcs(arcs), vec![], None).expect("valid curve")
 }
