@@ -362,14 +362,7 @@ fn rounding_moves_a_smooth_curves_extrema_no_more_than_the_rounding_does() {
                 assert_eq!(x.extrema.len(), y.extrema.len(), "{what}");
                 for e in &x.extrema {
                     // The lists are circular: one at 0 may be sorted last in the other.
-                    let f = y
-                        .extrema
-                        .iter()
-                        .min_by(|f, g| {
-                            angle_dist(e.angle, f.angle, x.period)
-                                .total_cmp(&angle_dist(e.angle, g.angle, x.period))
-                        })
-                        .expect("extrema");
+                    let f = nearest(y, e.angle);
                     assert_eq!(e.kind, f.kind, "{what}");
                     assert!(
                         angle_dist(e.angle, f.angle, x.period) <= angle,
@@ -420,14 +413,7 @@ fn unnormalised_weights_give_the_same_part() {
             // The lists are circular: an extremum at 0 may come out a rounding error
             // below the period, and be sorted last.
             for e in &x.extrema {
-                let f = y
-                    .extrema
-                    .iter()
-                    .min_by(|f, g| {
-                        angle_dist(e.angle, f.angle, x.period)
-                            .total_cmp(&angle_dist(e.angle, g.angle, x.period))
-                    })
-                    .expect("extrema");
+                let f = nearest(y, e.angle);
                 assert_eq!(e.kind, f.kind, "w {w}");
                 assert!(
                     angle_dist(e.angle, f.angle, x.period) < 1e-9,
@@ -673,4 +659,15 @@ proptest! {
         check_plans(&tp, &part, &a, &ox);
         check_mirror(&tp, &a);
     }
+}
+
+/// The extremum of `y` nearest `angle` (the lists are circular: one at 0 may be sorted
+/// last in the other).
+fn nearest(y: &graspfn::extrema::Extrema, angle: f64) -> &graspfn::extrema::Extremum {
+    y.extrema
+        .iter()
+        .min_by(|f, g| {
+            angle_dist(angle, f.angle, y.period).total_cmp(&angle_dist(angle, g.angle, y.period))
+        })
+        .expect("extrema")
 }

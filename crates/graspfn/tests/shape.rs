@@ -210,7 +210,7 @@ fn parts_outside_the_model_are_refused() {
 /// the oracle's members (2 000 per amplitude, vertices on their rims) end outside its
 /// final band. `cargo test --release -p graspfn --test shape -- --ignored --nocapture`
 #[test]
-#[ignore]
+#[ignore = "prints the note's table of certified against empirical shape tolerances (45 s); run with --ignored --nocapture"]
 fn certified_against_empirical_shape_tolerances() {
     for (name, pts) in parts() {
         let part = polygon(&pts);
