@@ -13,9 +13,18 @@
 //!   `T` minus the largest jump of `F`) is narrower than `Θ_{N−1}`.
 //!
 //! Candidate intervals start and end at piece boundaries, where `F` jumps or a ramp
-//! starts or ends; for each start the widest end is found by a two-pointer sweep (the
-//! image width grows with the end and shrinks with the start), so each stage is linear
-//! in the number of pieces. Goldberg proves the plan optimal in length.
+//! starts or ends; a stage is the widest of them under its limit, found as the scan of
+//! [`crate::plan::widest`] finds it (for each start the widest end by a two-pointer sweep:
+//! the image width grows with the end and shrinks with the start), by that scan or by the
+//! search of [`crate::plan::pairs`] that follows only the pairs of starts and ends that
+//! can be widest, with its proof and its cost. Goldberg proves the plan optimal in length.
+//!
+//! **Cost.** For `n` breakpoints and a plan of `L` actions: `O(n·L)` at worst (every stage
+//! scanning), `O(n log n)` plus `O(n)` per stage the pairs cannot prove otherwise: on
+//! points at random angles of a circle, 0.5 s for the 16 602 actions of 128 000 points,
+//! about ×2.4 per doubling; on points at jittered angles every stage scans, ×4 per
+//! doubling ([`crate::plan::pairs`] has the proof and the figures). An angle-error plan
+//! ([`plan_for`]) runs the chain 42 times, for the bisection.
 //!
 //! The actions are then set forwards, the first at 0: each shifts the gripper so that
 //! the previous image lands centred inside the next stage's interval. Every plan is
@@ -24,11 +33,11 @@
 
 use crate::error::NoPlan;
 use crate::geom::{angle_close, wrap_snap};
+use crate::plan::pairs::Breaks;
 use crate::plan::propagate::{margin, verify, FINAL_TOL, VERIFY_TOL};
-use crate::transfer::function::{largest_jump, Breakpoint, Transfer, TransferKind};
+use crate::transfer::function::{largest_jump, Transfer, TransferKind};
 
-/// Images must be narrower than their target interval by at least this (radians).
-pub const STRICT: f64 = 1e-9;
+pub use crate::plan::widest::STRICT;
 
 /// A squeeze plan or a push-grasp plan.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -158,6 +167,7 @@ pub fn plan_for(f: &Transfer, eps: f64) -> Result<Plan, NoPlan> {
     // to T that starts in the first period is spanned.
     let bps = f.breakpoints(start, f.period + t);
     let k = f.pieces.len();
+    let breaks = Breaks::new(&bps, k, t);
 
     // Θ₁: the widest step.
     let Some(step) = f.widest_step(STRICT) else {
@@ -167,7 +177,7 @@ pub fn plan_for(f: &Transfer, eps: f64) -> Result<Plan, NoPlan> {
     };
     let cut = largest_jump(&bps[..k]);
     let whole_image = t - (cut.right - cut.left);
-    let chain = |slack: f64| chain(&bps, k, t, &step, whole_image, slack);
+    let chain = |slack: f64| chain(&breaks, t, &step, whole_image, slack);
     let need = 4.0 * eps + STRICT;
     let (mut intervals, ramps) = chain(need).map_err(|e| {
         if eps > 0.0 {
@@ -294,13 +304,14 @@ fn width(iv: (f64, f64)) -> f64 {
 /// the whole circle is. Returns the chain (last action first) and whether an interval
 /// ends or starts inside a ramp.
 fn chain(
-    bps: &[Breakpoint],
-    k: usize,
+    breaks: &Breaks,
     t: f64,
     step: &crate::transfer::TransferPiece,
     whole_image: f64,
     slack: f64,
 ) -> Result<(Vec<(f64, f64)>, bool), NoPlan> {
+    let k = breaks.pieces();
+    let mut search = breaks.search();
     let mut intervals: Vec<(f64, f64)> = vec![(step.from, step.to)];
     let mut ramps = false;
     if step.width() >= t - STRICT {
@@ -311,7 +322,7 @@ fn chain(
         if whole_image < w - slack {
             return Ok((intervals, ramps));
         }
-        match widest_under(bps, k, w - slack, t) {
+        match search.widest_under(w - slack) {
             Some((iv, in_ramp)) if width(iv) > w + STRICT => {
                 intervals.push(iv);
                 ramps |= in_ramp;
@@ -332,77 +343,6 @@ fn chain(
             });
         }
     }
-}
-
-/// The widest interval, with a start among the first `k` breakpoints or inside the ramp
-/// before one, whose image `F(b⁻) − F(a)` is narrower than `limit`; ties go to the
-/// narrower image, then to the first (all within [`STRICT`], so that rounding never
-/// changes the choice). Also says whether an end lies inside a ramp.
-///
-/// An optimal interval has an end at a breakpoint (moving both ends along ramps keeps
-/// its width and its image), and where it has only one, the other lies inside a ramp,
-/// where `F(x) = x`: there the image grows exactly as fast as the interval, so the end
-/// goes as far as the limit allows. Two pointers over the starts (ends extended into the
-/// ramp that follows), and over the ends (starts extended into the ramp before): linear
-/// in `bps.len()`.
-fn widest_under(bps: &[Breakpoint], k: usize, limit: f64, cap: f64) -> Option<((f64, f64), bool)> {
-    crate::cancel::checkpoint();
-    let mut best: Option<((f64, f64), f64, bool)> = None;
-    let mut consider = |iv: (f64, f64), img: f64, in_ramp: bool| {
-        if img >= limit || width(iv) > cap + STRICT || iv.1 <= iv.0 {
-            return;
-        }
-        let better = match best {
-            None => true,
-            Some((b, bimg, _)) => {
-                width(iv) > width(b) + STRICT
-                    || ((width(iv) - width(b)).abs() <= STRICT && img < bimg - STRICT)
-            }
-        };
-        if better {
-            best = Some((iv, img, in_ramp));
-        }
-    };
-    // A hair inside the limit, where an end goes as far as a ramp allows.
-    let inside = |x: f64| x - STRICT * 1e-3;
-    let mut j = 1;
-    for i in 0..k.min(bps.len()) {
-        j = j.max(i + 1);
-        if j >= bps.len() {
-            break;
-        }
-        let base = bps[i].right;
-        while j + 1 < bps.len() && bps[j + 1].left - base < limit && bps[j].at - bps[i].at < cap {
-            j += 1;
-        }
-        consider((bps[i].at, bps[j].at), bps[j].left - base, false);
-        // The end carried on into a ramp that starts at B_j.
-        if bps[j].ramp_after && bps[j].right - base < limit {
-            let next = bps.get(j + 1).map_or(f64::INFINITY, |b| b.at);
-            let end = inside((base + limit).min(next)).min(bps[i].at + cap);
-            if end > bps[j].at {
-                consider((bps[i].at, end), end - base, true);
-            }
-        }
-    }
-    // The ends at breakpoints, the starts carried back into a ramp that ends at B_i.
-    let mut i = 0;
-    for j in 1..bps.len() {
-        while i < j && bps[j].left - bps[i].right >= limit {
-            i += 1;
-        }
-        if i == 0 || i >= j || i > k {
-            continue;
-        }
-        let before = &bps[i - 1];
-        if before.ramp_after {
-            let start = (bps[j].left - limit + STRICT * 1e-3).max(before.at);
-            if start < bps[i].at && bps[j].at - start <= cap {
-                consider((start, bps[j].at), bps[j].left - start, true);
-            }
-        }
-    }
-    best.map(|(iv, _, in_ramp)| (iv, in_ramp))
 }
 
 /// The largest gripper angle error (radians) for which a plan exists, to `1e-9` rad by

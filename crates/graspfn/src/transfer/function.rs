@@ -1,6 +1,6 @@
 //! A transfer function as a lifted, non-decreasing circular sequence of steps and ramps,
-//! and what the planner and the verifier ask of it: values, one-sided limits,
-//! breakpoints, the widest step and the largest jump.
+//! and what the planner and the verifier ask of it: values (one at a time, or many through
+//! a [`Lookup`]), one-sided limits, breakpoints, the widest step and the largest jump.
 
 use crate::geom::lift_into;
 
@@ -210,6 +210,61 @@ impl Transfer {
             .all(|p| matches!(p.kind, PieceKind::Ramp))
     }
 }
+
+/// [`Transfer::eval`] at many points: the same values, the piece found by a grid over the
+/// period that narrows the binary search to a few pieces. The narrowed search is used only
+/// where the pieces just outside it show that it holds the partition point, so the piece
+/// is always the one [`Transfer::eval`] finds.
+pub struct Lookup<'a> {
+    f: &'a Transfer,
+    /// `grid[c]`: the pieces starting at or before the `c`-th grid point.
+    grid: Vec<u32>,
+    scale: f64,
+}
+
+impl<'a> Lookup<'a> {
+    /// A grid of one cell per piece over `f`'s period.
+    pub fn new(f: &'a Transfer) -> Lookup<'a> {
+        let n = f.pieces.len();
+        let increasing = f.pieces.windows(2).all(|w| w[0].from < w[1].from);
+        let cells = if increasing && n < u32::MAX as usize {
+            n
+        } else {
+            0
+        };
+        let start = f.pieces[0].from;
+        let scale = cells as f64 / f.period;
+        let grid = (0..=cells)
+            .map(|c| {
+                let x = start + c as f64 / scale;
+                f.pieces.partition_point(|p| p.from <= x) as u32
+            })
+            .collect();
+        Lookup { f, grid, scale }
+    }
+
+    /// `F(x)`, lifted: [`Transfer::eval`].
+    pub fn eval(&self, x: f64) -> f64 {
+        let f = self.f;
+        let start = f.pieces[0].from;
+        let xl = lift_into(x, start, f.period);
+        let off = x - xl;
+        let all = &f.pieces;
+        let cells = self.grid.len() - 1;
+        let mut at = None;
+        if cells > 0 {
+            let c = ((xl - start) * self.scale).max(0.0) as usize;
+            let lo = self.grid[c.min(cells).saturating_sub(1)] as usize;
+            let hi = self.grid[(c + 2).min(cells)] as usize;
+            if (lo == 0 || all[lo - 1].from <= xl) && (hi == all.len() || all[hi].from > xl) {
+                at = Some(lo + all[lo..hi].partition_point(|p| p.from <= xl));
+            }
+        }
+        let pp = at.unwrap_or_else(|| all.partition_point(|p| p.from <= xl));
+        all[pp.saturating_sub(1)].value_at(x - off) + off
+    }
+}
+
 /// A piece boundary `b` with `F(b)` (`right`) and `F(b⁻)` (`left`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Breakpoint {

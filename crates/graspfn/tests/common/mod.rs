@@ -4,6 +4,7 @@
 //! push-grasps from many initial orientations.
 #![allow(dead_code)]
 
+pub mod chain;
 pub mod class;
 pub mod curves;
 pub mod exact;
