@@ -74,10 +74,7 @@ fn scaling(c: &mut Criterion) {
 fn pairs(c: &mut Criterion) {
     let src = Source {
         arc: 0,
-        origin: graspfn::curve::ArcOrigin {
-            index: 0,
-            reversed: false,
-        },
+        origin: graspfn::curve::ArcOrigin::new(0, false),
         map: ParamMap::Affine { s0: 0.0, s1: 1.0 },
     };
     let arc = |c: (Point, Vec2), d: (Point, Vec2), h: f64| {

@@ -33,16 +33,31 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static ALLOC: Counting = Counting;
 
+/// The process's resident size now and at its peak, from `/proc/self/status` (Linux).
+fn resident() -> String {
+    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    let field = |name: &str| {
+        status
+            .lines()
+            .find(|l| l.starts_with(name))
+            .and_then(|l| l.split_whitespace().nth(1))
+            .and_then(|kb| kb.parse::<f64>().ok())
+            .map_or("?".to_string(), |kb| format!("{:.1} MB", kb / 1e3))
+    };
+    format!("resident {}, peak {}", field("VmRSS:"), field("VmHWM:"))
+}
+
 fn main() {
     let path = std::env::args().nth(1).expect("usage: stages part.json");
     let mut t = Instant::now();
     let mut lap = |what: &str| {
         let mb = |a: &AtomicUsize| a.load(Relaxed) as f64 / 1e6;
         eprintln!(
-            "{what:>10}: {:7.1} ms, peak {:6.1} MB, held after {:6.1} MB",
+            "{what:>10}: {:7.1} ms, peak {:6.1} MB, held after {:6.1} MB, {}",
             t.elapsed().as_secs_f64() * 1e3,
             mb(&PEAK),
-            mb(&HELD)
+            mb(&HELD),
+            resident()
         );
         PEAK.store(HELD.load(Relaxed), Relaxed);
         t = Instant::now();
@@ -60,5 +75,8 @@ fn main() {
     lap("check");
     let plan = checked.plan(PlanKind::PushGrasp);
     lap("plan");
+    let table = graspfn::report::table::analysis_table(&a);
+    lap("table");
+    eprintln!("{} bytes of table", table.len());
     eprintln!("{} actions", plan.map(|p| p.actions.len()).unwrap_or(0));
 }

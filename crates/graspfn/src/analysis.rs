@@ -214,7 +214,7 @@ fn strictly_inside(hull: &Hull, p: Point) -> bool {
     let err = 64.0 * f64::EPSILON * scale;
     (0..hull.feature_count()).all(|f| {
         // The outward normal at breaks[f] is the tangent there turned clockwise.
-        let t = hull.tangents[f];
+        let t = hull.tangent(f);
         let q = hull.support_point(f, hull.breaks[f]);
         (q - p).dot(geom::Vec2::new(t.y, -t.x)) > err
     })

@@ -58,13 +58,29 @@ pub struct CircularArc {
 /// Where a loop's arc came from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ArcOrigin {
-    /// Index of the arc (or polygon edge) in the file.
-    pub index: usize,
+    /// Index of the arc (or polygon edge) in the file, in 32 bits: a part has at most
+    /// two million arcs (the part's arc limit), and a 10⁶-gon's origins take 8 MB, not 16.
+    index: u32,
     /// Whether the arc runs against the file's parameter.
     pub reversed: bool,
 }
 
 impl ArcOrigin {
+    /// Arc `index` of the file (below the part's arc limit), run
+    /// against its parameter if `reversed`.
+    pub fn new(index: usize, reversed: bool) -> ArcOrigin {
+        debug_assert!(index <= u32::MAX as usize);
+        ArcOrigin {
+            index: index.min(u32::MAX as usize) as u32,
+            reversed,
+        }
+    }
+
+    /// Index of the arc (or polygon edge) in the file.
+    pub fn index(&self) -> usize {
+        self.index as usize
+    }
+
     /// The file's parameter of the loop arc's parameter `t`.
     pub fn file_param(&self, t: f64) -> f64 {
         if self.reversed {

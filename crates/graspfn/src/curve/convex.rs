@@ -521,10 +521,7 @@ mod tests {
         ]);
         let source = Source {
             arc: 0,
-            origin: crate::curve::arc::ArcOrigin {
-                index: 0,
-                reversed: false,
-            },
+            origin: crate::curve::arc::ArcOrigin::new(0, false),
             map: ParamMap::Affine { s0: 0.0, s1: 1.0 },
         };
         let arc = ConvexArc::new(bez, None, source);

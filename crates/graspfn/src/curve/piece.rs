@@ -369,7 +369,7 @@ pub fn pieces_of_arcs(
                 }
             }
             Arc::Bezier(b) => {
-                let place = || format!("{prefix} arc {}", origin.index);
+                let place = || format!("{prefix} arc {}", origin.index());
                 let parts = positive_weights(b).map_err(|m| PartError::new(place(), m))?;
                 for (pb, a0, a1) in parts {
                     let mut ts = vec![0.0];

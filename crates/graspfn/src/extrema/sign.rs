@@ -20,12 +20,12 @@ fn support_of(hull: &Hull, f: usize, lo_t: Vec2, hi_t: Vec2) -> Support<'_> {
             Edge::Segment => Support::Point(hull.vertices[e]),
             Edge::Arc(a) => {
                 // At the feature's own ends the parameter is exact; elsewhere invert.
-                let t0 = if lo_t == hull.tangents[f] {
+                let t0 = if lo_t == hull.tangent(f) {
                     0.0
                 } else {
                     a.t_at(lo_t)
                 };
-                let t1 = if hi_t == hull.tangents[f + 1] {
+                let t1 = if hi_t == hull.tangent(f + 1) {
                     1.0
                 } else {
                     a.t_at(hi_t)

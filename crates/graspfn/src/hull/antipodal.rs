@@ -53,7 +53,7 @@ pub fn antipodal_pieces(hull: &Hull, tol: f64) -> Vec<Piece> {
 pub fn for_each_antipodal_piece(hull: &Hull, tol: f64, mut visit: impl FnMut(Piece)) {
     let m = hull.feature_count();
     let b = &hull.breaks;
-    let tg = &hull.tangents;
+    let tg = |k: usize| hull.tangent(k);
     let phi0 = b[0];
     let end = phi0 + HALF_TURN;
     // The far side is the hull turned by π: its boundaries are b[k] − π, continued by
@@ -65,7 +65,7 @@ pub fn for_each_antipodal_piece(hull: &Hull, tol: f64, mut visit: impl FnMut(Pie
     let mut near = 0usize;
     let mut far = hull.locate(phi0 + HALF_TURN);
     let mut cur = phi0;
-    let mut cur_t = tg[0];
+    let mut cur_t = tg(0);
     // Each step passes at least one boundary, and there are 2m of them in half a turn
     // on both sides together: a bound that also guards against a malformed hull.
     for _ in 0..(4 * m + 4) {
@@ -76,11 +76,11 @@ pub fn for_each_antipodal_piece(hull: &Hull, tol: f64, mut visit: impl FnMut(Pie
         let nb = far_end(far);
         let next = na.min(nb).min(end);
         let next_t = if end < na.min(nb) {
-            -tg[0]
+            -tg(0)
         } else if na <= nb {
-            tg[near + 1]
+            tg(near + 1)
         } else {
-            -tg[far % m + 1]
+            -tg(far % m + 1)
         };
         if next - cur > tol {
             visit(Piece {
@@ -115,8 +115,8 @@ pub fn central_pieces(hull: &Hull, tol: f64) -> impl Iterator<Item = Piece> + '_
         .map(|f| Piece {
             lo: b[f],
             hi: b[f + 1],
-            lo_tangent: hull.tangents[f],
-            hi_tangent: hull.tangents[f + 1],
+            lo_tangent: hull.tangent(f),
+            hi_tangent: hull.tangent(f + 1),
             near: f,
             far: Opposite::Center,
         })

@@ -462,10 +462,7 @@ mod tests {
             bend: Bend::Convex,
             source: Source {
                 arc: 0,
-                origin: ArcOrigin {
-                    index: 0,
-                    reversed: false,
-                },
+                origin: ArcOrigin::new(0, false),
                 map: ParamMap::Affine { s0: 0.0, s1: 1.0 },
             },
         }

@@ -38,10 +38,10 @@ pub struct Hull {
     /// `breaks[2n] = breaks[0] + 2π`. Feature `f` (see [`Feature`]) holds the
     /// normals `[breaks[f], breaks[f + 1]]`.
     pub breaks: Vec<f64>,
-    /// `u'(breaks[k])`, the counterclockwise unit tangent of the hull where the normal is
-    /// `breaks[k]`: for a straight edge its direction, exactly as the vertices give it,
-    /// so that signs of `d'` at piece ends need no trigonometry.
-    pub tangents: Vec<Vec2>,
+    /// `u'(breaks[k])` for a hull with curved edges (see [`Hull::tangent`]); empty for a
+    /// polygon's hull, whose tangents are its edges' directions, computed where asked
+    /// (32 bytes a vertex that a 10⁶-gon need not hold).
+    pub(crate) tangents: Vec<Vec2>,
 }
 
 impl Hull {
@@ -49,25 +49,34 @@ impl Hull {
     pub fn from_convex_polygon(vertices: Vec<Point>) -> Hull {
         let n = vertices.len();
         let mut breaks = Vec::with_capacity(2 * n + 1);
-        let mut tangents = Vec::with_capacity(2 * n + 1);
         let mut normals = Normals::default();
         for i in 0..n {
-            let e = vertices[(i + 1) % n] - vertices[i];
-            let a = normals.next(e);
-            let t = e / e.hypot();
+            let a = normals.next(vertices[(i + 1) % n] - vertices[i]);
             breaks.push(a);
             breaks.push(a);
-            tangents.push(t);
-            tangents.push(t);
         }
         breaks.push(breaks[0] + TURN);
-        tangents.push(tangents[0]);
         Hull {
             vertices,
             edges: vec![Edge::Segment; n],
             breaks,
-            tangents,
+            tangents: Vec::new(),
         }
+    }
+
+    /// `u'(breaks[k])`, `0 ≤ k ≤ 2n`, the counterclockwise unit tangent of the hull where
+    /// the normal is `breaks[k]`: for a straight edge its direction, exactly as the
+    /// vertices give it (the same bits each time), so that signs of `d'` at piece ends
+    /// need no trigonometry.
+    #[inline]
+    pub fn tangent(&self, k: usize) -> Vec2 {
+        if let Some(t) = self.tangents.get(k) {
+            return *t;
+        }
+        let n = self.len();
+        let i = (k / 2) % n;
+        let e = self.vertices[(i + 1) % n] - self.vertices[i];
+        e / e.hypot()
     }
 
     /// Number of vertices (and of edges).
@@ -139,7 +148,18 @@ impl Normals {
 /// a turn a rounding error below zero.
 #[inline]
 pub fn unwrap_next(prev_raw: f64, prev: f64, raw: f64) -> f64 {
-    let mut turn = (raw - prev_raw).rem_euclid(TURN);
+    let d = raw - prev_raw;
+    // `d.rem_euclid(TURN)` without the division where `|d| < 2π` (always, for raw
+    // angles from `atan2`): there `d % TURN` is `d` exactly, so this is the same number.
+    let mut turn = if d.abs() < TURN {
+        if d < 0.0 {
+            d + TURN
+        } else {
+            d
+        }
+    } else {
+        d.rem_euclid(TURN)
+    };
     if turn > 1.5 * PI {
         turn = 0.0;
     }

@@ -63,7 +63,9 @@ pub fn melkman_by(n: usize, vertex: impl Fn(usize) -> Point) -> Vec<Point> {
         d.push_front(v);
     }
     d.pop_back();
-    let mut hull = drop_collinear(d.into_iter().collect());
+    // The deque's own buffer becomes the hull: no copy of a large boundary.
+    let mut hull = Vec::from(d);
+    drop_collinear(&mut hull);
     // Start the hull at the lexicographically smallest vertex, for stable numbering.
     if let Some(m) = (0..hull.len()).min_by(|&a, &b| {
         hull[a]
@@ -77,31 +79,36 @@ pub fn melkman_by(n: usize, vertex: impl Fn(usize) -> Point) -> Vec<Point> {
 }
 
 /// Removes vertices collinear with their neighbours (the seam where Melkman's deque
-/// closes can leave one), exactly.
-fn drop_collinear(pts: Vec<Point>) -> Vec<Point> {
-    let mut out: Vec<Point> = Vec::with_capacity(pts.len());
-    for p in pts {
-        while out.len() >= 2 && orient(out[out.len() - 2], out[out.len() - 1], p) <= 0.0 {
-            out.pop();
+/// closes can leave one), exactly, in place.
+fn drop_collinear(pts: &mut Vec<Point>) {
+    // `pts[..kept]` is the chain so far; each vertex is read before its slot is written.
+    let mut kept = 0;
+    for i in 0..pts.len() {
+        let p = pts[i];
+        while kept >= 2 && orient(pts[kept - 2], pts[kept - 1], p) <= 0.0 {
+            kept -= 1;
         }
-        out.push(p);
+        pts[kept] = p;
+        kept += 1;
     }
+    pts.truncate(kept);
     // Close the loop: the first and last vertices may be collinear with their wrap-around
     // neighbours.
+    let mut first = 0;
     loop {
-        let n = out.len();
-        if n < 3 {
+        let n = pts.len();
+        if n - first < 3 {
             break;
         }
-        if orient(out[n - 2], out[n - 1], out[0]) <= 0.0 {
-            out.pop();
-        } else if orient(out[n - 1], out[0], out[1]) <= 0.0 {
-            out.remove(0);
+        if orient(pts[n - 2], pts[n - 1], pts[first]) <= 0.0 {
+            pts.pop();
+        } else if orient(pts[n - 1], pts[first], pts[first + 1]) <= 0.0 {
+            first += 1;
         } else {
             break;
         }
     }
-    out
+    pts.drain(..first);
 }
 
 #[cfg(test)]

@@ -123,22 +123,32 @@ pub fn find_crossing(pts: &[Point]) -> Option<Crossing> {
 /// of a radius over the angle, which has no crossing and no touching. `false` says
 /// nothing (the sweep decides).
 pub fn star_simple(pts: &[Point]) -> bool {
-    let n = pts.len();
+    star_simple_by(pts.len(), |i| pts[i])
+}
+
+/// [`star_simple`] on the polygon `vertex(0) … vertex(n − 1)` (a loop's segments read
+/// in place, with no list of its points made).
+pub fn star_simple_by(n: usize, vertex: impl Fn(usize) -> Point) -> bool {
     if n < 3 {
         return false;
     }
-    let (sx, sy) = pts.iter().fold((0.0, 0.0), |(x, y), p| (x + p.x, y + p.y));
+    let (sx, sy) = (0..n).fold((0.0, 0.0), |(x, y), i| {
+        let p = vertex(i);
+        (x + p.x, y + p.y)
+    });
     let c = Point::new(sx / n as f64, sy / n as f64);
     if !(c.x.is_finite() && c.y.is_finite()) {
         return false;
     }
-    let sign = orient(c, pts[n - 1], pts[0]);
+    let sign = orient(c, vertex(n - 1), vertex(0));
     if sign == 0.0 {
         return false;
     }
     let mut crossings = 0usize;
+    let mut b = vertex(0);
     for i in 0..n {
-        let (a, b) = (pts[i], pts[(i + 1) % n]);
+        let a = b;
+        b = vertex(if i + 1 == n { 0 } else { i + 1 });
         if orient(c, a, b) * sign <= 0.0 {
             return false;
         }

@@ -12,7 +12,7 @@ use crate::part::boundary::{Loop, LoopInput, Part, ARC_LIMIT, COORDINATE_LIMIT};
 use crate::part::flatten::{flatten_loop, inside_polygon, FLATNESS};
 use crate::part::frame::Frame;
 use crate::part::mass::loop_moments;
-use crate::part::simple::find_crossing_in;
+use crate::part::simple::{find_crossing_in, star_simple_by};
 use crate::tolerance::Tolerance;
 
 /// A part must span at least this many ulps of its largest coordinate.
@@ -168,50 +168,58 @@ impl Part {
             loops.push(make_loop(h, p, &tolerance)?);
         }
 
-        // Simplicity and disjointness of all loops together, on their vertices (curved
-        // arcs flattened within FLATNESS of the part's size).
-        let flat: Vec<(Vec<Point>, Vec<usize>)> = loops
-            .iter()
-            .map(|l| flatten_loop(l, FLATNESS * tolerance.size))
-            .collect();
-        let refs: Vec<&[Point]> = flat.iter().map(|v| v.0.as_slice()).collect();
-        if let Some(c) = find_crossing_in(&refs) {
-            let name = |l: usize, i: usize| -> String {
-                let lp = &loops[l];
-                let namer = Namer {
-                    prefix: &loop_names[l].0,
-                    polygon: loop_names[l].1,
+        // A lone polygon that is strictly star-shaped about its vertex mean is simple
+        // (`simple::star_simple`), read in place: a 10⁶-gon's points need no copy.
+        let lone_star = match loops.as_slice() {
+            [l] if l.polygonal => star_simple_by(l.arcs.len(), |i| l.arcs[i].start()),
+            _ => false,
+        };
+        if !lone_star {
+            // Simplicity and disjointness of all loops together, on their vertices (curved
+            // arcs flattened within FLATNESS of the part's size).
+            let flat: Vec<(Vec<Point>, Vec<usize>)> = loops
+                .iter()
+                .map(|l| flatten_loop(l, FLATNESS * tolerance.size))
+                .collect();
+            let refs: Vec<&[Point]> = flat.iter().map(|v| v.0.as_slice()).collect();
+            if let Some(c) = find_crossing_in(&refs) {
+                let name = |l: usize, i: usize| -> String {
+                    let lp = &loops[l];
+                    let namer = Namer {
+                        prefix: &loop_names[l].0,
+                        polygon: loop_names[l].1,
+                    };
+                    namer.segment(lp.origin[flat[l].1[i]].index(), lp.arcs.len())
                 };
-                namer.segment(lp.origin[flat[l].1[i]].index, lp.arcs.len())
-            };
-            let (la, ia) = c.first;
-            let (lb, ib) = c.second;
-            let na = name(la, ia);
-            let nb = name(lb, ib);
-            let message = if la == lb {
-                format!("the boundary intersects itself: it meets {nb}")
-            } else if la == 0 {
-                format!("the hole meets the outline at {na}")
-            } else {
-                format!("the hole meets {na}")
-            };
-            return Err(PartError::new(if la == lb { na } else { nb }, message));
-        }
-        // Each hole inside the outline, and not inside another hole.
-        for k in 1..loops.len() {
-            let p = flat[k].0[0];
-            if !inside_polygon(&flat[0].0, p) {
-                return Err(PartError::new(
-                    hole_prefixes[k - 1].clone(),
-                    "the hole lies outside the outline",
-                ));
+                let (la, ia) = c.first;
+                let (lb, ib) = c.second;
+                let na = name(la, ia);
+                let nb = name(lb, ib);
+                let message = if la == lb {
+                    format!("the boundary intersects itself: it meets {nb}")
+                } else if la == 0 {
+                    format!("the hole meets the outline at {na}")
+                } else {
+                    format!("the hole meets {na}")
+                };
+                return Err(PartError::new(if la == lb { na } else { nb }, message));
             }
-            for j in 1..loops.len() {
-                if j != k && inside_polygon(&flat[j].0, p) {
+            // Each hole inside the outline, and not inside another hole.
+            for k in 1..loops.len() {
+                let p = flat[k].0[0];
+                if !inside_polygon(&flat[0].0, p) {
                     return Err(PartError::new(
                         hole_prefixes[k - 1].clone(),
-                        format!("the hole lies inside {}", hole_prefixes[j - 1]),
+                        "the hole lies outside the outline",
                     ));
+                }
+                for j in 1..loops.len() {
+                    if j != k && inside_polygon(&flat[j].0, p) {
+                        return Err(PartError::new(
+                            hole_prefixes[k - 1].clone(),
+                            format!("the hole lies inside {}", hole_prefixes[j - 1]),
+                        ));
+                    }
                 }
             }
         }
@@ -298,10 +306,7 @@ fn make_loop(input: LoopInput, prefix: &str, tol: &Tolerance) -> Result<Loop, Pa
         LoopInput::Polygon(pts) => {
             let arcs = polygon_arcs(pts, &namer)?;
             let origin = (0..arcs.len())
-                .map(|index| ArcOrigin {
-                    index,
-                    reversed: false,
-                })
+                .map(|index| ArcOrigin::new(index, false))
                 .collect();
             (arcs, origin)
         }
@@ -367,10 +372,7 @@ fn reverse_loop(l: Loop) -> Loop {
             .origin
             .iter()
             .rev()
-            .map(|o| ArcOrigin {
-                index: o.index,
-                reversed: !o.reversed,
-            })
+            .map(|o| ArcOrigin::new(o.index(), !o.reversed))
             .collect(),
     }
 }
@@ -450,12 +452,7 @@ fn join(
     tol: &Tolerance,
 ) -> Result<(Vec<Arc>, Vec<ArcOrigin>), PartError> {
     let n = arcs.len();
-    let mut origin: Vec<ArcOrigin> = (0..n)
-        .map(|index| ArcOrigin {
-            index,
-            reversed: false,
-        })
-        .collect();
+    let mut origin: Vec<ArcOrigin> = (0..n).map(|index| ArcOrigin::new(index, false)).collect();
     if n == 0 {
         return Err(PartError::new(namer.whole(), "the boundary has no arcs"));
     }

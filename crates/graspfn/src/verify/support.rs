@@ -4,7 +4,9 @@
 //! For a polygon, the support point in a direction is a vertex of the convex hull of all
 //! its vertices, which this module builds with Andrew's monotone chain (the analysis uses
 //! Melkman's algorithm on the boundary order instead) and queries by binary search over
-//! the edges' directions. For a curved part, every arc is a candidate: its control
+//! the edges' directions. A boundary that is itself strictly convex is its own hull
+//! ([`convex_outline`]: every turn strictly left by the exact predicate, and one
+//! lexicographically least vertex, so it winds once), used in place without the sort. For a curved part, every arc is a candidate: its control
 //! points bound it (positive weights), a tree of those boxes in boundary order prunes the
 //! arcs that cannot reach the best value found so far, and on the others the maximum of
 //! `P(t)·u` is at an end or where `N(t)·u = 0` (`N` the hodograph numerator), whose roots
@@ -24,18 +26,21 @@ use std::f64::consts::TAU;
 const LEAF: usize = 4;
 
 /// The support function of one part.
-pub struct Oracle {
-    shape: Shape,
+pub struct Oracle<'a> {
+    shape: Shape<'a>,
     /// The part's size (the diagonal of its bounding box).
     pub size: f64,
     /// Slopes within this of zero have no certain sign.
     pub slope_err: f64,
 }
 
-enum Shape {
+enum Shape<'a> {
     /// The convex hull's vertices, counterclockwise, and the angles of its edges'
     /// outward normals, increasing from the first.
     Polygon { hull: Vec<Point>, normals: Vec<f64> },
+    /// A strictly convex boundary, its own hull (the vertices are its segments' starts),
+    /// and the normals as for [`Shape::Polygon`].
+    Convex { arcs: &'a [Arc], normals: Vec<f64> },
     /// Arcs (Bézier pieces with positive weights, circular arcs, segments) and a tree of
     /// their boxes: node `k` covers arcs `range[k]`, children `2k + 1`, `2k + 2`.
     Curved { arcs: Vec<Arc>, nodes: Vec<Node> },
@@ -48,11 +53,10 @@ struct Node {
     bbox: Rect,
 }
 
-impl Oracle {
+impl<'a> Oracle<'a> {
     /// The oracle of a boundary given by its arcs (the outline: holes never support).
-    pub fn new(arcs: &[Arc]) -> Oracle {
+    pub fn new(arcs: &'a [Arc]) -> Oracle<'a> {
         let polygon = arcs.iter().all(|a| matches!(a, Arc::Segment { .. }));
-        let pts: Vec<Point> = arcs.iter().map(Arc::start).collect();
         let bbox = arcs
             .iter()
             .map(arc_box)
@@ -62,23 +66,24 @@ impl Oracle {
             .hypot(bbox.hi.y - bbox.lo.y)
             .max(f64::MIN_POSITIVE);
         if polygon {
-            let hull = monotone_chain(pts);
-            let n = hull.len();
-            let mut normals = Vec::with_capacity(n);
-            for i in 0..n {
-                let e = hull[(i + 1) % n] - hull[i];
-                let mut a = e.y.atan2(e.x) - 0.5 * HALF_TURN;
-                if let Some(&prev) = normals.last() {
-                    while a < prev {
-                        a += TAU;
-                    }
-                }
-                normals.push(a);
+            let slope_err = 64.0 * f64::EPSILON * size;
+            let start = |i: usize| arcs[i].start();
+            if convex_outline(arcs.len(), start) {
+                return Oracle {
+                    shape: Shape::Convex {
+                        arcs,
+                        normals: edge_normals(arcs.len(), start),
+                    },
+                    size,
+                    slope_err,
+                };
             }
+            let hull = monotone_chain(arcs.iter().map(Arc::start).collect());
+            let normals = edge_normals(hull.len(), |i| hull[i]);
             return Oracle {
                 shape: Shape::Polygon { hull, normals },
                 size,
-                slope_err: 64.0 * f64::EPSILON * size,
+                slope_err,
             };
         }
         // Bézier arcs with positive weights (so their control points hold them).
@@ -112,13 +117,8 @@ impl Oracle {
     pub fn support(&self, phi: f64) -> Point {
         let u = dir(phi);
         match &self.shape {
-            Shape::Polygon { hull, normals } => {
-                // The vertex between the edges whose normals bracket φ.
-                let base = normals[0];
-                let p = base + (phi - base).rem_euclid(TAU);
-                let k = normals.partition_point(|&a| a < p);
-                hull[k % hull.len()]
-            }
+            Shape::Polygon { hull, normals } => hull[bracket(normals, phi) % hull.len()],
+            Shape::Convex { arcs, normals } => arcs[bracket(normals, phi) % arcs.len()].start(),
             Shape::Curved { arcs, nodes } => {
                 let mut best = (f64::NEG_INFINITY, Point::ZERO);
                 visit(arcs, nodes, 0, u, &mut best);
@@ -156,10 +156,62 @@ impl Oracle {
     }
 }
 
+/// The vertex between the edges whose normals (increasing, from the first) bracket `φ`.
+fn bracket(normals: &[f64], phi: f64) -> usize {
+    let base = normals[0];
+    let p = base + (phi - base).rem_euclid(TAU);
+    normals.partition_point(|&a| a < p)
+}
+
+/// The outward normal angles of the edges of a convex polygon `vertex(0) … vertex(n − 1)`,
+/// counterclockwise, unwrapped to increase from the first.
+fn edge_normals(n: usize, vertex: impl Fn(usize) -> Point) -> Vec<f64> {
+    let mut normals: Vec<f64> = Vec::with_capacity(n);
+    for i in 0..n {
+        let e = vertex(if i + 1 == n { 0 } else { i + 1 }) - vertex(i);
+        let mut a = e.y.atan2(e.x) - 0.5 * HALF_TURN;
+        if let Some(&prev) = normals.last() {
+            while a < prev {
+                a += TAU;
+            }
+        }
+        normals.push(a);
+    }
+    normals
+}
+
+/// Whether the closed polygon `vertex(0) … vertex(n − 1)` is strictly convex and
+/// counterclockwise: every corner turns strictly left (exact orientation, so no two
+/// consecutive vertices coincide and none is collinear with its neighbours), and exactly
+/// one vertex is lexicographically below both its neighbours. A closed polygon turning
+/// left at every corner has its edge directions turning counterclockwise all the way
+/// round, by a whole number `k ≥ 1` of turns; each turn passes the direction that leaves
+/// a lexicographic minimum once, so one minimum means `k = 1`: the polygon is convex and
+/// its own hull.
+fn convex_outline(n: usize, vertex: impl Fn(usize) -> Point) -> bool {
+    if n < 3 {
+        return false;
+    }
+    let less = |a: Point, b: Point| a.x < b.x || (a.x == b.x && a.y < b.y);
+    let mut minima = 0usize;
+    let (mut prev, mut cur) = (vertex(n - 1), vertex(0));
+    for i in 0..n {
+        let next = vertex(if i + 1 == n { 0 } else { i + 1 });
+        if orient(prev, cur, next) <= 0.0 {
+            return false;
+        }
+        if less(cur, prev) && less(cur, next) {
+            minima += 1;
+        }
+        (prev, cur) = (cur, next);
+    }
+    minima == 1
+}
+
 /// Andrew's monotone chain: the convex hull of points, counterclockwise, without
 /// collinear vertices (exact orientation).
 fn monotone_chain(mut pts: Vec<Point>) -> Vec<Point> {
-    pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+    pts.sort_unstable_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
     pts.dedup();
     if pts.len() < 3 {
         return pts;
@@ -300,4 +352,92 @@ fn bezier_support(
         }
     }
     best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    fn segments(pts: &[Point]) -> Vec<Arc> {
+        (0..pts.len())
+            .map(|i| Arc::Segment {
+                from: pts[i],
+                to: pts[(i + 1) % pts.len()],
+            })
+            .collect()
+    }
+
+    /// `n` points at angles `2πk·w/n` (winding `w` times) on an ellipse, turned by `s`.
+    fn wound(n: usize, w: usize, s: f64) -> Vec<Point> {
+        (0..n)
+            .map(|k| {
+                let t = s + 2.0 * PI * (k * w) as f64 / n as f64;
+                Point::new(3.0 * t.cos() + 0.25, 2.0 * t.sin() - 7.0)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_convex_outline_is_told_from_one_that_winds_twice_or_bends_back() {
+        for s in [0.0, 0.3, PI / 2.0, PI, 1.5 * PI, 2.0] {
+            let at = |p: &Vec<Point>| convex_outline(p.len(), |i| p[i]);
+            assert!(at(&wound(7, 1, s)), "convex heptagon, start {s}");
+            assert!(!at(&wound(7, 2, s)), "heptagram, start {s}");
+            assert!(!at(&wound(9, 4, s)), "nonagram, start {s}");
+            let mut bent = wound(12, 1, s);
+            bent[5] = Point::new(0.25, -7.0);
+            assert!(!at(&bent), "a reflex vertex, start {s}");
+            let mut flat = wound(12, 1, s);
+            flat[5] = flat[4].midpoint(flat[6]);
+            // Not necessarily exactly collinear; when it is, the outline is refused.
+            if orient(flat[4], flat[5], flat[6]) == 0.0 {
+                assert!(!at(&flat));
+            }
+        }
+        // Clockwise.
+        let mut cw = wound(8, 1, 0.1);
+        cw.reverse();
+        assert!(!convex_outline(cw.len(), |i| cw[i]));
+    }
+
+    #[test]
+    fn both_polygon_paths_give_the_brute_force_support() {
+        let mut seed = 7u64;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for n in [3usize, 5, 40, 301] {
+            // Random angles on an ellipse: a convex polygon with uneven edges.
+            let mut t: Vec<f64> = (0..n).map(|_| 2.0 * PI * next()).collect();
+            t.sort_by(f64::total_cmp);
+            let pts: Vec<Point> = t
+                .iter()
+                .map(|t| Point::new(1e3 + 5.0 * t.cos(), -2e3 + 3.0 * t.sin()))
+                .collect();
+            let arcs = segments(&pts);
+            let fast = Oracle::new(&arcs);
+            assert!(matches!(fast.shape, Shape::Convex { .. }), "n {n}");
+            // The same polygon with a vertex moved off it (a dent, or a bump when the
+            // polygon misses the center), which the monotone chain handles.
+            let mut dented = pts.clone();
+            dented.insert(1, pts[0].midpoint(pts[1]).midpoint(Point::new(1e3, -2e3)));
+            let dented_arcs = segments(&dented);
+            let slow = Oracle::new(&dented_arcs);
+            assert!(matches!(slow.shape, Shape::Polygon { .. }), "n {n}");
+            for k in 0..997 {
+                let phi = -7.0 + 14.0 * k as f64 / 997.0;
+                let u = dir(phi);
+                for (o, pts) in [(&fast, &pts), (&slow, &dented)] {
+                    let best = pts
+                        .iter()
+                        .map(|p| p.to_vec2().dot(u))
+                        .fold(f64::MIN, f64::max);
+                    let got = o.support(phi).to_vec2().dot(u);
+                    assert!((got - best).abs() <= 1e-9 * 2e3, "n {n}, φ {phi}");
+                }
+            }
+        }
+    }
 }

@@ -17,13 +17,18 @@ use crate::part::LoopInput;
 use crate::read::input::PartInput;
 use crate::read::json::walk;
 use crate::read::strict::Strict;
-use serde::de::{self, Deserialize, Deserializer, MapAccess, SeqAccess, Visitor};
+use serde::de::{self, Deserialize, DeserializeSeed, Deserializer, MapAccess, SeqAccess, Visitor};
 use serde_json::{Map, Value};
 use std::fmt;
 
 /// The part of a valid file, or `None` (read it again with [`walk`]).
 pub fn input(bytes: &[u8], default_name: &str) -> Option<PartInput> {
-    let top: Top = serde_json::from_slice(bytes).ok()?;
+    // Every point of a polygon opens a bracket: their count bounds the number of points,
+    // so that the list is allocated once (not grown by doubling, a copy each time).
+    let brackets = bytes.iter().filter(|&&b| b == b'[').count();
+    let mut de = serde_json::Deserializer::from_slice(bytes);
+    let top = TopSeed { brackets }.deserialize(&mut de).ok()?;
+    de.end().ok()?;
     let outline = match (top.polygon, top.boundary) {
         (Some(p), None) => LoopInput::Polygon(p),
         (None, Some(b)) => LoopInput::Arcs(b),
@@ -44,9 +49,15 @@ fn give_up<E: de::Error>() -> E {
     E::custom("read again with the value tree")
 }
 
-impl<'de> Deserialize<'de> for Top {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Top, D::Error> {
-        struct V;
+/// Reads a [`Top`], its polygon's list allocated for at most `brackets` points.
+struct TopSeed {
+    brackets: usize,
+}
+
+impl<'de> DeserializeSeed<'de> for TopSeed {
+    type Value = Top;
+    fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<Top, D::Error> {
+        struct V(usize);
         impl<'de> Visitor<'de> for V {
             type Value = Top;
             fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
@@ -61,7 +72,7 @@ impl<'de> Deserialize<'de> for Top {
                 while let Some(key) = map.next_key::<String>()? {
                     match key.as_str() {
                         "polygon" if top.polygon.is_none() => {
-                            top.polygon = Some(map.next_value::<Polygon>()?.0)
+                            top.polygon = Some(map.next_value_seed(PolygonSeed(self.0))?)
                         }
                         "boundary" if top.boundary.is_none() => {
                             top.boundary = Some(map.next_value::<Boundary>()?.0)
@@ -77,30 +88,31 @@ impl<'de> Deserialize<'de> for Top {
                 Ok(top)
             }
         }
-        d.deserialize_map(V)
+        d.deserialize_map(V(self.brackets))
     }
 }
 
-/// A list of `[x, y]` points.
-struct Polygon(Vec<Point>);
+/// A list of `[x, y]` points, at most the given number (the capacity reserved).
+struct PolygonSeed(usize);
 
-impl<'de> Deserialize<'de> for Polygon {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Polygon, D::Error> {
-        struct V;
+impl<'de> DeserializeSeed<'de> for PolygonSeed {
+    type Value = Vec<Point>;
+    fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<Vec<Point>, D::Error> {
+        struct V(usize);
         impl<'de> Visitor<'de> for V {
-            type Value = Polygon;
+            type Value = Vec<Point>;
             fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
                 f.write_str("a list of points")
             }
-            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Polygon, A::Error> {
-                let mut pts = Vec::with_capacity(seq.size_hint().unwrap_or(0).min(1 << 20));
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Vec<Point>, A::Error> {
+                let mut pts = Vec::with_capacity(self.0.min(crate::part::ARC_LIMIT + 1));
                 while let Some([x, y]) = seq.next_element::<[f64; 2]>()? {
                     pts.push(Point::new(x, y));
                 }
-                Ok(Polygon(pts))
+                Ok(pts)
             }
         }
-        d.deserialize_seq(V)
+        d.deserialize_seq(V(self.0))
     }
 }
 
