@@ -16,9 +16,11 @@
 //! | [`extrema`] | the reported extrema checked against the part |
 //! | [`symmetry`] | the symmetry a plan claims, checked on the part's extrema |
 //! | [`simulate`] | plans simulated on the part |
+//! | [`interval`] | plans proved on every start at once, by interval propagation |
 //! | [`members`] | plans for a center-of-mass class simulated on members of it |
 
 pub mod extrema;
+pub mod interval;
 pub mod members;
 pub mod simulate;
 pub mod support;
@@ -217,5 +219,16 @@ pub fn check_plan(a: &Analysis, plan: &Plan) -> Result<usize, Disagreement> {
             t.to_degrees()
         ))
     })?;
-    simulate::check_plan(plan, &squeeze, &push, first, error)
+    // Proved on every start, the simulation needs only a sample of them, within a
+    // budget of action evaluations; else it runs on every start, as it always has.
+    let m = simulate::checked_error(plan);
+    let tol = simulate::agreement(plan, error);
+    let proved = interval::prove(plan, &squeeze, &push, m, error, tol).is_ok();
+    let budget = proved.then_some(SAMPLED_BUDGET);
+    simulate::check_plan(plan, &squeeze, &push, first, error, budget)
 }
+
+/// Action evaluations that the simulation of a plan proved by [`interval`] may spend
+/// (well under a second): every start of a plan on a part of a few hundred extrema, a
+/// sample of them (at least `simulate::MIN_SAMPLED`) on a 10⁵-gon's plan of 10⁴ actions.
+pub const SAMPLED_BUDGET: usize = 500_000;

@@ -20,6 +20,9 @@ use std::f64::consts::{PI, TAU};
 /// Initial world rotations on the grid, over a whole turn.
 pub const STARTS: usize = 1440;
 
+/// The fewest runs of a sampled simulation (see [`check_plan`]).
+pub const MIN_SAMPLED: usize = 8;
+
 /// Final orientations agree when they are this close, modulo the plan's symmetry
 /// (radians), beside the symmetry's own error.
 pub const AGREE: f64 = 1e-7;
@@ -30,14 +33,49 @@ pub const AGREE: f64 = 1e-7;
 pub struct Rest {
     runs: Vec<ClaimedRun>,
     period: f64,
+    /// `buckets[j]`: the runs that start at or before `from₀ + j·P/B`, for the `B + 1`
+    /// points of a uniform grid over the period, so that a lookup searches a few runs
+    /// near its angle, not all of them (a 10⁵-gon's binary search missed the cache at
+    /// every level).
+    buckets: Vec<usize>,
 }
 
 impl Rest {
     /// The rest map of the checked extrema.
     pub fn new(e: &Extrema) -> Rest {
+        let runs = claimed_runs(e);
+        let b = runs.len().max(1);
+        let buckets = match runs.first() {
+            Some(first) => (0..=b)
+                .map(|j| {
+                    let x = first.from + e.period * j as f64 / b as f64;
+                    runs.partition_point(|r| r.from <= x)
+                })
+                .collect(),
+            None => vec![],
+        };
         Rest {
-            runs: claimed_runs(e),
+            runs,
             period: e.period,
+            buckets,
+        }
+    }
+
+    /// `runs.partition_point(|r| r.from <= x)` for `x` in `[from₀, from₀ + P)`, searched
+    /// between the grid points a bucket either side of `x`'s (rounding of the bucket's
+    /// index moves it by less than one), so the same index.
+    fn first_after(&self, x: f64) -> usize {
+        let b = self.buckets.len() - 1;
+        let f = (x - self.runs[0].from) / self.period * b as f64;
+        let j = if f >= 0.0 { (f as usize).min(b) } else { 0 };
+        let lo = self.buckets[j.saturating_sub(1)];
+        let hi = self.buckets[(j + 2).min(b)].max(lo);
+        if (lo == 0 || self.runs[lo - 1].from <= x)
+            && (hi == self.runs.len() || self.runs[hi].from > x)
+        {
+            lo + self.runs[lo..hi].partition_point(|r| r.from <= x)
+        } else {
+            self.runs.partition_point(|r| r.from <= x)
         }
     }
 
@@ -46,15 +84,37 @@ impl Rest {
         let Some(first) = self.runs.first() else {
             return theta;
         };
-        let x = first.from + (theta - first.from).rem_euclid(self.period);
+        let d = theta - first.from;
+        // `rem_euclid` (a division in software) only where `d` is not already in range.
+        let x = first.from
+            + if (0.0..self.period).contains(&d) {
+                d
+            } else {
+                d.rem_euclid(self.period)
+            };
         let off = theta - x;
-        let i = self.runs.partition_point(|r| r.from <= x).max(1) - 1;
+        let i = self.first_after(x).max(1) - 1;
         let r = self.runs[i];
         match r.sign {
             s if s < 0 => r.to + off,
             s if s > 0 => r.from + off,
             _ => theta,
         }
+    }
+}
+
+impl Rest {
+    /// Where each run comes to rest, over one period: the end of a falling run, the start
+    /// of a rising one (as intervals of no width), a ramp's whole interval.
+    pub fn images(&self) -> Vec<(f64, f64)> {
+        self.runs
+            .iter()
+            .map(|r| match r.sign {
+                s if s < 0 => (r.to, r.to),
+                s if s > 0 => (r.from, r.from),
+                _ => (r.from, r.to),
+            })
+            .collect()
     }
 }
 
@@ -67,7 +127,20 @@ pub fn act(kind: PlanKind, squeeze: &Rest, push: &Rest, theta: f64) -> f64 {
     }
 }
 
-/// Runs the plan from every start and error pattern; the final jaw directions must agree
+/// The action error every plan is checked with: just inside its margin, at most π/8.
+pub fn checked_error(plan: &Plan) -> f64 {
+    0.99 * plan.margin.min(PI / 8.0)
+}
+
+/// How close the final orientations must come to the plan's final angle, modulo its
+/// symmetry: [`AGREE`], twice the symmetry's error, and the plan's final band (a member
+/// of a shape class ends anywhere in it).
+pub fn agreement(plan: &Plan, symmetry_error: f64) -> f64 {
+    AGREE + 2.0 * symmetry_error + plan.final_spread
+}
+
+/// Runs the plan from every start and error pattern (with a `budget` of action
+/// evaluations, every so many of them: see [`check_plan`]'s caller); the final jaw directions must agree
 /// with the plan's final angle modulo its symmetry, within [`AGREE`], twice the
 /// `symmetry_error` that [`crate::verify::symmetry`] measured and the plan's final spread. Returns how many runs were
 /// made.
@@ -77,6 +150,7 @@ pub fn check_plan(
     push: &Rest,
     first: &Extrema,
     symmetry_error: f64,
+    budget: Option<usize>,
 ) -> Result<usize, Disagreement> {
     let action = |theta: f64| act(plan.kind, squeeze, push, theta);
     let a0 = plan.actions[0];
@@ -91,7 +165,7 @@ pub fn check_plan(
         }
     }
     let n = plan.actions.len();
-    let m = 0.99 * plan.margin.min(PI / 8.0);
+    let m = checked_error(plan);
     let mut patterns: Vec<Vec<f64>> = vec![vec![0.0; n], vec![m; n], vec![-m; n]];
     patterns.push((0..n).map(|i| if i % 2 == 0 { m } else { -m }).collect());
     let mut seed = 0x9e37_79b9_7f4a_7c15u64;
@@ -112,11 +186,14 @@ pub fn check_plan(
         );
     }
     let t = plan.symmetry;
-    // A member of a shape class ends anywhere in the plan's final band.
-    let tol = AGREE + 2.0 * symmetry_error + plan.final_spread;
+    let tol = agreement(plan, symmetry_error);
+    // Within a budget of action evaluations, every `stride`-th start of each pattern
+    // (the grid and the critical starts alike thinned), the first patterns first.
+    let runs = budget.map_or(usize::MAX, |b| (b / n.max(1)).max(MIN_SAMPLED));
+    let stride = (patterns.len() * starts.len()).div_ceil(runs).max(1);
     let mut count = 0;
     for errors in &patterns {
-        for &phi0 in &starts {
+        for &phi0 in starts.iter().step_by(stride) {
             crate::cancel::checkpoint();
             let mut phi = phi0;
             let mut last = 0.0;

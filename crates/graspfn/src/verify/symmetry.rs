@@ -33,6 +33,11 @@ pub fn equivariance_error(
     t: f64,
     turn: f64,
 ) -> Result<f64, String> {
+    // A whole turn is every lifted rest map's own period: nothing to measure (the probes
+    // would only see the rounding of the lift, at the cost of five rests per run).
+    if t == turn {
+        return Ok(0.0);
+    }
     let runs = claimed_runs(first);
     let miss = |theta: f64| {
         let d = wrap(f(theta + t) - f(theta) - t, turn);
