@@ -193,6 +193,19 @@ impl RationalBezier {
         }
     }
 
+    /// The unit quarter circle from `(1, 0)` to `(0, 1)`, a rational quadratic (for
+    /// tests of what only polynomial curves may take).
+    #[cfg(test)]
+    pub(crate) fn quarter_circle() -> Self {
+        let w = std::f64::consts::FRAC_1_SQRT_2;
+        let p = [
+            Point::new(1.0, 0.0),
+            Point::new(1.0, 1.0),
+            Point::new(0.0, 1.0),
+        ];
+        Self::from_weighted(&p, &[1.0, w, 1.0])
+    }
+
     /// A rational Bézier curve from control points and weights.
     pub fn from_weighted(points: &[Point], weights: &[f64]) -> Self {
         RationalBezier {
@@ -221,21 +234,16 @@ impl RationalBezier {
         self.ctrl.len().saturating_sub(1)
     }
 
-    /// Homogeneous point at `t` by de Casteljau's algorithm.
+    /// Homogeneous point at `t` by de Casteljau's algorithm (on a stack copy of the
+    /// control points sized to the degree: the same operations in the same order for
+    /// every degree, unrolled for the low ones).
     pub fn homogeneous(&self, t: f64) -> [f64; 3] {
-        let mut buf = [[0.0; 3]; MAX_DEGREE * 2 + 2];
-        let n = self.ctrl.len();
-        if n > buf.len() {
-            return de_casteljau(&mut self.ctrl.clone(), t);
-        }
-        buf[..n].copy_from_slice(&self.ctrl);
-        de_casteljau(&mut buf[..n], t)
+        homogeneous_of(&self.ctrl, t)
     }
 
     /// The point at `t`.
     pub fn point(&self, t: f64) -> Point {
-        let [x, y, w] = self.homogeneous(t);
-        Point::new(x / w, y / w)
+        point_of(&self.ctrl, t)
     }
 
     /// The curve run backwards.
@@ -251,6 +259,34 @@ impl RationalBezier {
     }
 }
 
+/// [`RationalBezier::homogeneous`] of the curve with control points `ctrl`.
+pub fn homogeneous_of(ctrl: &[[f64; 3]], t: f64) -> [f64; 3] {
+    fn fixed<const N: usize>(c: &[[f64; 3]], t: f64) -> [f64; 3] {
+        let mut b: [[f64; 3]; N] = c.try_into().expect("N control points");
+        de_casteljau(&mut b, t)
+    }
+    match ctrl.len() {
+        2 => fixed::<2>(ctrl, t),
+        3 => fixed::<3>(ctrl, t),
+        4 => fixed::<4>(ctrl, t),
+        5 => fixed::<5>(ctrl, t),
+        6 => fixed::<6>(ctrl, t),
+        n if n <= MAX_DEGREE + 1 => {
+            let mut buf = [[0.0; 3]; MAX_DEGREE + 1];
+            buf[..n].copy_from_slice(ctrl);
+            de_casteljau(&mut buf[..n], t)
+        }
+        _ => de_casteljau(&mut ctrl.to_vec(), t),
+    }
+}
+
+/// [`RationalBezier::point`] of the curve with control points `ctrl`.
+pub fn point_of(ctrl: &[[f64; 3]], t: f64) -> Point {
+    let [x, y, w] = homogeneous_of(ctrl, t);
+    Point::new(x / w, y / w)
+}
+
+#[inline(always)]
 fn de_casteljau(b: &mut [[f64; 3]], t: f64) -> [f64; 3] {
     let n = b.len();
     let s = 1.0 - t;

@@ -50,41 +50,17 @@ impl Bernstein {
         self.c.len().saturating_sub(1)
     }
 
-    /// `p(t)` by de Casteljau's algorithm (on the stack for the degrees graspfn uses).
+    /// `p(t)` by de Casteljau's algorithm ([`eval_coefficients`]).
     pub fn eval(&self, t: f64) -> f64 {
-        let n = self.c.len();
-        let mut buf = [0.0f64; 48];
-        let mut heap;
-        let b: &mut [f64] = if n <= buf.len() {
-            buf[..n].copy_from_slice(&self.c);
-            &mut buf[..n]
-        } else {
-            heap = self.c.clone();
-            &mut heap
-        };
-        let s = 1.0 - t;
-        for r in 1..n {
-            for i in 0..n - r {
-                b[i] = s * b[i] + t * b[i + 1];
-            }
-        }
-        b.first().copied().unwrap_or(0.0)
+        eval_coefficients(&self.c, t)
     }
 
     /// The two halves at `t`, each reparametrised to `[0, 1]`.
     pub fn split(&self, t: f64) -> (Bernstein, Bernstein) {
         let n = self.c.len();
-        let mut left = Vec::with_capacity(n);
+        let mut left = vec![0.0; n];
         let mut right = vec![0.0; n];
-        let mut b = self.c.clone();
-        let s = 1.0 - t;
-        for r in 0..n {
-            left.push(b[0]);
-            right[n - 1 - r] = b[n - 1 - r];
-            for i in 0..n - 1 - r {
-                b[i] = s * b[i] + t * b[i + 1];
-            }
-        }
+        split_coefficients(&mut self.c.clone(), t, &mut left, &mut right);
         (Bernstein { c: left }, Bernstein { c: right })
     }
 
@@ -105,17 +81,11 @@ impl Bernstein {
         left.split(r).1
     }
 
-    /// The derivative, of degree `n − 1`.
+    /// The derivative, of degree `n − 1` ([`derivative_into`]).
     pub fn derivative(&self) -> Bernstein {
-        let n = self.degree();
-        if n == 0 {
-            return Bernstein::constant(0.0);
-        }
-        Bernstein {
-            c: (0..n)
-                .map(|i| n as f64 * (self.c[i + 1] - self.c[i]))
-                .collect(),
-        }
+        let mut c = vec![0.0; self.degree().max(1)];
+        derivative_into(&self.c, &mut c);
+        Bernstein { c }
     }
 
     /// The same polynomial in degree `self.degree() + k`.
@@ -137,26 +107,18 @@ impl Bernstein {
 
     /// The product: `cₖ = Σ_{i+j=k} C(m,i) C(n,j) / C(m+n,k) · aᵢ bⱼ`.
     pub fn mul(&self, other: &Bernstein) -> Bernstein {
-        let m = self.degree();
-        let n = other.degree();
-        let mut c = vec![0.0; m + n + 1];
-        for (i, &a) in self.c.iter().enumerate() {
-            if a == 0.0 {
-                continue;
-            }
-            let ci = binom(m, i);
-            for (j, &b) in other.c.iter().enumerate() {
-                c[i + j] += ci * binom(n, j) * a * b;
-            }
-        }
-        for (k, x) in c.iter_mut().enumerate() {
-            *x /= binom(m + n, k);
-        }
+        let mut c = vec![0.0; self.degree() + other.degree() + 1];
+        mul_into(&self.c, &other.c, &mut c);
         Bernstein { c }
     }
 
     /// `self + other` (raising the lower degree).
     pub fn add(&self, other: &Bernstein) -> Bernstein {
+        if self.c.len() == other.c.len() {
+            return Bernstein {
+                c: self.c.iter().zip(&other.c).map(|(x, y)| x + y).collect(),
+            };
+        }
         let (a, b) = same_degree(self, other);
         Bernstein {
             c: a.c.iter().zip(&b.c).map(|(x, y)| x + y).collect(),
@@ -165,6 +127,11 @@ impl Bernstein {
 
     /// `self − other`.
     pub fn sub(&self, other: &Bernstein) -> Bernstein {
+        if self.c.len() == other.c.len() {
+            return Bernstein {
+                c: self.c.iter().zip(&other.c).map(|(x, y)| x - y).collect(),
+            };
+        }
         let (a, b) = same_degree(self, other);
         Bernstein {
             c: a.c.iter().zip(&b.c).map(|(x, y)| x - y).collect(),
@@ -176,6 +143,14 @@ impl Bernstein {
         Bernstein {
             c: self.c.iter().map(|v| v * x).collect(),
         }
+    }
+
+    /// `x · self`, in place.
+    pub fn scaled(mut self, x: f64) -> Bernstein {
+        for v in &mut self.c {
+            *v *= x;
+        }
+        self
     }
 
     /// The largest coefficient magnitude: a bound on `|p|` over `[0, 1]`.
@@ -197,6 +172,11 @@ impl Bernstein {
     pub fn roots(&self, eps: f64) -> Roots {
         if self.c.iter().all(|x| x.abs() <= eps) {
             return Roots::Zero;
+        }
+        // No coefficient near zero and no sign change: no root, proved at once (what
+        // `isolate` finds first, without its lists).
+        if variations(&self.c, eps) == Some(0) {
+            return Roots::Some(Vec::new());
         }
         let mut found = Found::default();
         isolate(&self.c, 0.0, 1.0, eps, 0, &mut found);
@@ -289,14 +269,106 @@ impl Bernstein {
     }
 }
 
+/// `p(t)` of the polynomial with Bernstein coefficients `c`, by de Casteljau's algorithm
+/// (on the stack for the degrees graspfn uses, in a copy sized to the degree for the low
+/// ones, so that the loops unroll; the same operations in the same order for every size).
+pub fn eval_coefficients(c: &[f64], t: f64) -> f64 {
+    #[inline(always)]
+    fn casteljau(b: &mut [f64], t: f64) -> f64 {
+        let n = b.len();
+        let s = 1.0 - t;
+        for r in 1..n {
+            for i in 0..n - r {
+                b[i] = s * b[i] + t * b[i + 1];
+            }
+        }
+        b.first().copied().unwrap_or(0.0)
+    }
+    macro_rules! fixed {
+        ($n:literal) => {{
+            let mut b: [f64; $n] = c[..].try_into().expect("coefficients");
+            casteljau(&mut b, t)
+        }};
+    }
+    match c.len() {
+        2 => fixed!(2),
+        3 => fixed!(3),
+        4 => fixed!(4),
+        5 => fixed!(5),
+        6 => fixed!(6),
+        7 => fixed!(7),
+        n if n <= 48 => {
+            let mut buf = [0.0f64; 48];
+            buf[..n].copy_from_slice(c);
+            casteljau(&mut buf[..n], t)
+        }
+        _ => casteljau(&mut c.to_vec(), t),
+    }
+}
+
+/// The coefficients of the derivative of the polynomial with coefficients `c` (degree
+/// `n ≥ 1`: `n·(cᵢ₊₁ − cᵢ)`; degree 0: the constant 0) into `out`; returns how many.
+pub fn derivative_into(c: &[f64], out: &mut [f64]) -> usize {
+    let n = c.len().saturating_sub(1);
+    if n == 0 {
+        out[0] = 0.0;
+        return 1;
+    }
+    for i in 0..n {
+        out[i] = n as f64 * (c[i + 1] - c[i]);
+    }
+    n
+}
+
+/// The coefficients of the product of the polynomials with coefficients `a` and `b`
+/// (degrees `m`, `n`) into `out`, `m + n + 1` of them, zero on entry:
+/// `cₖ = Σ_{i+j=k} C(m,i) C(n,j) / C(m+n,k) · aᵢ bⱼ`.
+pub fn mul_into(a: &[f64], b: &[f64], out: &mut [f64]) {
+    let m = a.len().saturating_sub(1);
+    let n = b.len().saturating_sub(1);
+    let c = &mut out[..m + n + 1];
+    for (i, &x) in a.iter().enumerate() {
+        if x == 0.0 {
+            continue;
+        }
+        let ci = binom(m, i);
+        for (j, &y) in b.iter().enumerate() {
+            c[i + j] += ci * binom(n, j) * x * y;
+        }
+    }
+    for (k, x) in c.iter_mut().enumerate() {
+        *x /= binom(m + n, k);
+    }
+}
+
+/// Whether the polynomial with coefficients `c` (each to within `eps`) certainly has no
+/// root [`Bernstein::sign_changes`] would return: it is zero within `eps`, or no
+/// coefficient is within `eps` of zero and none changes sign (the first tests of
+/// [`Bernstein::roots`]).
+pub fn certainly_no_sign_change(c: &[f64], eps: f64) -> bool {
+    c.iter().all(|x| x.abs() <= eps) || variations(c, eps) == Some(0)
+}
+
 #[derive(Default)]
 struct Found {
     roots: Vec<f64>,
     clusters: Vec<(f64, f64)>,
 }
 
+/// `C(n, k)`, from a table of [`crate::curve::arc::binomial`]'s values for the degrees
+/// of products graspfn forms (the same numbers, without a loop per coefficient).
 fn binom(n: usize, k: usize) -> f64 {
-    crate::curve::arc::binomial(n, k)
+    const ROWS: usize = 64;
+    static TABLE: std::sync::OnceLock<Vec<f64>> = std::sync::OnceLock::new();
+    if n >= ROWS || k > n {
+        return crate::curve::arc::binomial(n, k);
+    }
+    let table = TABLE.get_or_init(|| {
+        (0..ROWS)
+            .flat_map(|n| (0..ROWS).map(move |k| crate::curve::arc::binomial(n, k)))
+            .collect()
+    });
+    table[n * ROWS + k]
 }
 
 fn same_degree(a: &Bernstein, b: &Bernstein) -> (Bernstein, Bernstein) {
@@ -354,10 +426,49 @@ fn isolate(c: &[f64], lo: f64, hi: f64, eps: f64, depth: u32, out: &mut Found) {
         out.clusters.push((lo, hi));
         return;
     }
-    let (l, r) = Bernstein { c: c.to_vec() }.split(0.5);
     let mid = 0.5 * (lo + hi);
+    if n <= STACK {
+        // The halves on the stack (those of `Bernstein::split`).
+        let (mut b, mut l, mut r) = ([0.0; STACK], [0.0; STACK], [0.0; STACK]);
+        b[..n].copy_from_slice(c);
+        split_coefficients(&mut b[..n], 0.5, &mut l[..n], &mut r[..n]);
+        isolate(&l[..n], lo, mid, eps, depth + 1, out);
+        isolate(&r[..n], mid, hi, eps, depth + 1, out);
+        return;
+    }
+    let (l, r) = Bernstein { c: c.to_vec() }.split(0.5);
     isolate(&l.c, lo, mid, eps, depth + 1, out);
     isolate(&r.c, mid, hi, eps, depth + 1, out);
+}
+
+/// Polynomials of up to this many coefficients are split on the stack.
+const STACK: usize = 24;
+
+/// De Casteljau's split at `t` of the coefficients `b` (overwritten) into `left` and
+/// `right`, each as long as `b`.
+fn split_coefficients(b: &mut [f64], t: f64, left: &mut [f64], right: &mut [f64]) {
+    let s = 1.0 - t;
+    de_casteljau_split(b, left, right, |x, y| s * x + t * y);
+}
+
+/// De Casteljau's triangle on `b` (overwritten): `left` and `right` (each as long as
+/// `b`) get the control values of the two halves, `lerp(x, y)` the point of the split
+/// between two neighbours (`(1 − t)·x + t·y`, in whatever space they live).
+#[inline(always)]
+pub fn de_casteljau_split<T: Copy>(
+    b: &mut [T],
+    left: &mut [T],
+    right: &mut [T],
+    lerp: impl Fn(T, T) -> T,
+) {
+    let n = b.len();
+    for r in 0..n {
+        left[r] = b[0];
+        right[n - 1 - r] = b[n - 1 - r];
+        for i in 0..n - 1 - r {
+            b[i] = lerp(b[i], b[i + 1]);
+        }
+    }
 }
 
 /// The single root inside `[lo, hi]` of a polynomial (local coefficients `c`) with one

@@ -14,7 +14,7 @@
 //!   root isolation.
 
 use crate::curve::arc::RationalBezier;
-use crate::curve::bernstein::Bernstein;
+use crate::curve::bernstein::{de_casteljau_split, Bernstein};
 use crate::curve::rect::Rect;
 use crate::geom::{Point, Vec2};
 
@@ -29,17 +29,63 @@ fn lerp3(a: [f64; 3], b: [f64; 3], s: f64, t: f64) -> [f64; 3] {
 }
 
 /// Runs `f` on a copy of the control points, on the stack (a copy on the heap per
-/// evaluation cost a tenth of a 10⁵-arc part's analysis); a longer curve than any the
-/// reader takes falls back to the heap.
+/// evaluation cost a tenth of a 10⁵-arc part's analysis), sized to the degree for the
+/// low degrees so that `f`'s loops unroll; a longer curve than any the reader takes
+/// falls back to the heap. `f` does the same operations in the same order whatever the
+/// copy's storage.
+#[inline(always)]
 fn with_scratch<R>(ctrl: &[[f64; 3]], f: impl FnOnce(&mut [[f64; 3]]) -> R) -> R {
-    let mut stack = [[0.0; 3]; 2 * crate::curve::arc::MAX_DEGREE + 2];
-    if ctrl.len() <= stack.len() {
-        let b = &mut stack[..ctrl.len()];
-        b.copy_from_slice(ctrl);
-        f(b)
-    } else {
-        f(&mut ctrl.to_vec())
+    macro_rules! fixed {
+        ($n:literal) => {{
+            let mut b: [[f64; 3]; $n] = ctrl.try_into().expect("control points");
+            f(&mut b)
+        }};
     }
+    match ctrl.len() {
+        2 => fixed!(2),
+        3 => fixed!(3),
+        4 => fixed!(4),
+        n if n <= crate::curve::arc::MAX_DEGREE + 1 => {
+            let mut stack = [[0.0; 3]; crate::curve::arc::MAX_DEGREE + 1];
+            let b = &mut stack[..n];
+            b.copy_from_slice(ctrl);
+            f(b)
+        }
+        _ => f(&mut ctrl.to_vec()),
+    }
+}
+
+/// `H(t)` and `H'(t)` of the control points `b` (overwritten) by de Casteljau's
+/// algorithm: `H'(t) = n·(b₁ − b₀)` after `n − 1` levels.
+#[inline(always)]
+fn eval_deriv_in(b: &mut [[f64; 3]], t: f64) -> ([f64; 3], [f64; 3]) {
+    let n = b.len();
+    let s = 1.0 - t;
+    for r in 1..n - 1 {
+        for i in 0..n - r {
+            b[i] = lerp3(b[i], b[i + 1], s, t);
+        }
+    }
+    let d = (n - 1) as f64;
+    let h1 = [
+        d * (b[1][0] - b[0][0]),
+        d * (b[1][1] - b[0][1]),
+        d * (b[1][2] - b[0][2]),
+    ];
+    (lerp3(b[0], b[1], s, t), h1)
+}
+
+/// The control points of the two halves at `t` of the control points `b` (overwritten).
+#[inline(always)]
+fn split_in(b: &mut [[f64; 3]], t: f64, left: &mut [[f64; 3]], right: &mut [[f64; 3]]) {
+    let s = 1.0 - t;
+    de_casteljau_split(b, left, right, |x, y| lerp3(x, y, s, t));
+}
+
+/// [`RationalBezier::split`] of the control points `ctrl` into `left` and `right` (each
+/// as long as `ctrl`), wherever they are kept.
+pub fn split_ctrl(ctrl: &[[f64; 3]], t: f64, left: &mut [[f64; 3]], right: &mut [[f64; 3]]) {
+    with_scratch(ctrl, |b| split_in(b, t, left, right));
 }
 
 impl RationalBezier {
@@ -49,21 +95,7 @@ impl RationalBezier {
         if n == 1 {
             return (self.ctrl[0], [0.0; 3]);
         }
-        with_scratch(&self.ctrl, |b| {
-            let s = 1.0 - t;
-            for r in 1..n - 1 {
-                for i in 0..n - r {
-                    b[i] = lerp3(b[i], b[i + 1], s, t);
-                }
-            }
-            let d = (n - 1) as f64;
-            let h1 = [
-                d * (b[1][0] - b[0][0]),
-                d * (b[1][1] - b[0][1]),
-                d * (b[1][2] - b[0][2]),
-            ];
-            (lerp3(b[0], b[1], s, t), h1)
-        })
+        with_scratch(&self.ctrl, |b| eval_deriv_in(b, t))
     }
 
     /// The point and the (unnormalised) tangent direction `N(t) = P'(t)·W(t)²`.
@@ -87,18 +119,9 @@ impl RationalBezier {
     /// The two halves at `t`, each over `[0, 1]`.
     pub fn split(&self, t: f64) -> (RationalBezier, RationalBezier) {
         let n = self.ctrl.len();
-        let mut left = Vec::with_capacity(n);
+        let mut left = vec![[0.0; 3]; n];
         let mut right = vec![[0.0; 3]; n];
-        with_scratch(&self.ctrl, |b| {
-            let s = 1.0 - t;
-            for r in 0..n {
-                left.push(b[0]);
-                right[n - 1 - r] = b[n - 1 - r];
-                for i in 0..n - 1 - r {
-                    b[i] = lerp3(b[i], b[i + 1], s, t);
-                }
-            }
-        });
+        split_ctrl(&self.ctrl, t, &mut left, &mut right);
         (
             RationalBezier { ctrl: left },
             RationalBezier { ctrl: right },
@@ -135,7 +158,12 @@ impl RationalBezier {
 
     /// `X`, `Y`, `W` as Bernstein polynomials.
     pub fn coordinates(&self) -> [Bernstein; 3] {
-        [0, 1, 2].map(|k| Bernstein::new(self.ctrl.iter().map(|c| c[k]).collect()))
+        [0, 1, 2].map(|k| self.coordinate(k))
+    }
+
+    /// One of [`Self::coordinates`]: `X`, `Y` or `W` for `k` = 0, 1, 2.
+    pub fn coordinate(&self, k: usize) -> Bernstein {
+        Bernstein::new(self.ctrl.iter().map(|c| c[k]).collect())
     }
 
     /// Whether all weights are equal: a polynomial curve, for which the hodograph is the
@@ -149,9 +177,21 @@ impl RationalBezier {
     /// weights `w`, `w²·P'`).
     pub fn hodograph(&self) -> [Bernstein; 2] {
         if self.is_polynomial() {
+            // `x.derivative().scale(w)` of the coordinates, in one pass per coordinate.
             let w = self.ctrl[0][2];
-            let [x, y, _] = self.coordinates();
-            return [x.derivative().scale(w), y.derivative().scale(w)];
+            let n = self.degree();
+            if n == 0 {
+                return [Bernstein::constant(0.0 * w), Bernstein::constant(0.0 * w)];
+            }
+            let d = |k: usize| {
+                let c = &self.ctrl;
+                Bernstein::new(
+                    (0..n)
+                        .map(|i| n as f64 * (c[i + 1][k] - c[i][k]) * w)
+                        .collect(),
+                )
+            };
+            return [d(0), d(1)];
         }
         let [x, y, w] = self.coordinates();
         let (dx, dy, dw) = (x.derivative(), y.derivative(), w.derivative());
@@ -163,10 +203,10 @@ impl RationalBezier {
     pub fn curvature_polynomial(&self) -> Bernstein {
         if self.is_polynomial() {
             let w = self.ctrl[0][2];
-            let [x, y, _] = self.coordinates();
+            let (x, y) = (self.coordinate(0), self.coordinate(1));
             let (x1, y1) = (x.derivative(), y.derivative());
             let (x2, y2) = (x1.derivative(), y1.derivative());
-            return x1.mul(&y2).sub(&y1.mul(&x2)).scale(w.signum());
+            return x1.mul(&y2).sub(&y1.mul(&x2)).scaled(w.signum());
         }
         self.rational_curvature_polynomial()
     }
@@ -201,16 +241,9 @@ impl RationalBezier {
     /// unnormalised (all 10⁴, say) would otherwise scale every error bound derived from
     /// the control points away from the size of what it bounds.
     pub fn normalized(&self) -> RationalBezier {
-        let wmax = self.ctrl.iter().map(|h| h[2].abs()).fold(0.0, f64::max);
-        if !(wmax > 0.0 && wmax.is_finite()) {
+        let Some((h1, h2)) = self.normalization() else {
             return self.clone();
-        }
-        let k = wmax.log2().round().clamp(-1000.0, 1000.0) as i32;
-        if k == 0 {
-            return self.clone();
-        }
-        // 2^-k in two exact halves, so that neither overflows nor goes subnormal.
-        let (h1, h2) = (2f64.powi(-(k / 2)), 2f64.powi(-(k - k / 2)));
+        };
         RationalBezier {
             ctrl: self
                 .ctrl
@@ -218,6 +251,21 @@ impl RationalBezier {
                 .map(|c| [c[0] * h1 * h2, c[1] * h1 * h2, c[2] * h1 * h2])
                 .collect(),
         }
+    }
+
+    /// The factors `(h₁, h₂)` by which [`Self::normalized`] multiplies every homogeneous
+    /// coordinate (`c·h₁·h₂`), or `None` where it leaves the curve as it is.
+    pub fn normalization(&self) -> Option<(f64, f64)> {
+        let wmax = self.ctrl.iter().map(|h| h[2].abs()).fold(0.0, f64::max);
+        if !(wmax > 0.0 && wmax.is_finite()) {
+            return None;
+        }
+        let k = wmax.log2().round().clamp(-1000.0, 1000.0) as i32;
+        if k == 0 {
+            return None;
+        }
+        // 2^-k in two exact halves, so that neither overflows nor goes subnormal.
+        Some((2f64.powi(-(k / 2)), 2f64.powi(-(k - k / 2))))
     }
 
     /// The same curve reparametrised (`t ↦ λt / (1 − t + λt)`) so that its end weights
@@ -279,14 +327,11 @@ impl RationalBezier {
     pub fn end_tangent(&self, at_end: bool) -> Vec2 {
         let n = self.ctrl.len();
         let proj = |c: &[f64; 3]| Point::new(c[0] / c[2], c[1] / c[2]);
-        let idx: Vec<usize> = if at_end {
-            (0..n).rev().collect()
-        } else {
-            (0..n).collect()
-        };
-        let p0 = proj(&self.ctrl[idx[0]]);
+        // The control points' indices from the end in question.
+        let idx = |k: usize| if at_end { n - 1 - k } else { k };
+        let p0 = proj(&self.ctrl[idx(0)]);
         let mut fallback = None;
-        for &i in &idx[1..] {
+        for i in (1..n).map(idx) {
             let q = proj(&self.ctrl[i]);
             let v = q - p0;
             // Rounding of de Casteljau's splits: a few ulps per level of the coordinates.

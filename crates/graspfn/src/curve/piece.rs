@@ -13,8 +13,11 @@
 //! Each piece remembers where it came from, so that contact points are reported in the
 //! file's own arcs and parameters.
 
-use crate::curve::arc::{Arc, ArcOrigin, RationalBezier};
-use crate::curve::bernstein::{error_bound, Bernstein, Roots};
+use crate::curve::arc::{point_of, Arc, ArcOrigin, RationalBezier, MAX_DEGREE};
+use crate::curve::bernstein::{
+    certainly_no_sign_change, derivative_into, error_bound, eval_coefficients, mul_into, Bernstein,
+    Roots,
+};
 use crate::error::PartError;
 use crate::geom::{Point, Vec2};
 
@@ -180,6 +183,10 @@ impl Piece {
 /// bound is taken from control points of the size of the curve, whatever the file's scale
 /// of its weights.
 pub fn positive_weights(b: &RationalBezier) -> Result<Vec<(RationalBezier, f64, f64)>, String> {
+    if b.weights().all(|w| w > 0.0) {
+        // What the general path below returns for positive weights, without its copies.
+        return Ok(vec![(b.normalized(), 0.0, 1.0)]);
+    }
     let mut b = b.normalized();
     // Negated homogeneous coordinates are the same curve: make W positive at the start
     // (every later test is on W's sign pattern, which this only flips).
@@ -242,15 +249,18 @@ fn local_frame(b: &RationalBezier) -> (RationalBezier, Sizes) {
             .map(|h| h[0].abs().max(h[1].abs()))
             .fold(0.0, f64::max)
     };
-    let b = b.normalized();
-    let g = xy(&b);
-    let p0 = b.point(0.0);
-    let local = b.translated(-p0.to_vec2());
+    let mut local = b.normalized();
+    let g = xy(&local);
+    // `translated(−p₀)`, in place.
+    let v = -local.point(0.0).to_vec2();
+    for c in &mut local.ctrl {
+        *c = [c[0] + v.x * c[2], c[1] + v.y * c[2], c[2]];
+    }
     let sizes = Sizes {
         s: xy(&local),
         g,
         w: local.ctrl.iter().map(|h| h[2].abs()).fold(0.0, f64::max),
-        n: b.degree() as f64 + 1.0,
+        n: local.degree() as f64 + 1.0,
     };
     (local, sizes)
 }
@@ -280,7 +290,19 @@ impl Sizes {
 /// changes count: where two control points coincide the hodograph vanishes at the end
 /// and the curvature has a double root there, which bends nothing (cutting there made a
 /// piece of 1e-11 of the part's size).
+#[cfg(test)]
 fn cut_parameters(b: &RationalBezier) -> Vec<f64> {
+    cuts_and_bend(b).0
+}
+
+/// [`cut_parameters`], and [`bend_sign`] of the whole curve from the same curvature
+/// polynomial (the bend of the one piece of a curve without cuts).
+fn cuts_and_bend(b: &RationalBezier) -> (Vec<f64>, i8) {
+    polynomial_cuts_and_bend(b).unwrap_or_else(|| general_cuts_and_bend(b))
+}
+
+/// [`cuts_and_bend`] of any curve, with the polynomials of [`RationalBezier`].
+fn general_cuts_and_bend(b: &RationalBezier) -> (Vec<f64>, i8) {
     let (b, sz) = local_frame(b);
     let [nx, ny] = b.hodograph();
     let k = b.curvature_polynomial();
@@ -292,31 +314,139 @@ fn cut_parameters(b: &RationalBezier) -> Vec<f64> {
     cuts.sort_by(f64::total_cmp);
     cuts.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
     cuts.retain(|&t| t > 1e-12 && t < 1.0 - 1e-12);
-    cuts
+    (cuts, curvature_sign(&k.c, ek))
+}
+
+/// Coefficients of a polynomial of up to [`SMALL`] of them, on the stack.
+const SMALL: usize = 2 * MAX_DEGREE;
+
+/// [`cuts_and_bend`] of a polynomial curve of degree 2 to [`MAX_DEGREE`] without the
+/// heap: [`local_frame`], the hodograph and the curvature polynomial in arrays, by the
+/// same operations in the same order as [`RationalBezier::hodograph`] and
+/// [`RationalBezier::curvature_polynomial`] (the same numbers), and root isolation only
+/// for a polynomial whose signs do not already rule out a sign change. `None` for any
+/// other curve.
+fn polynomial_cuts_and_bend(b: &RationalBezier) -> Option<(Vec<f64>, i8)> {
+    let n = b.ctrl.len();
+    if !(3..=MAX_DEGREE + 1).contains(&n) {
+        return None;
+    }
+    let xy = |c: &[[f64; 3]]| {
+        c.iter()
+            .map(|h| h[0].abs().max(h[1].abs()))
+            .fold(0.0, f64::max)
+    };
+    let mut buf = [[0.0; 3]; MAX_DEGREE + 1];
+    let local = &mut buf[..n];
+    local.copy_from_slice(&b.ctrl);
+    if let Some((h1, h2)) = b.normalization() {
+        for c in local.iter_mut() {
+            *c = [c[0] * h1 * h2, c[1] * h1 * h2, c[2] * h1 * h2];
+        }
+    }
+    let w = local[0][2];
+    if local.iter().any(|c| c[2] != w) {
+        return None;
+    }
+    let g = xy(local);
+    let v = -point_of(local, 0.0).to_vec2();
+    for c in local.iter_mut() {
+        *c = [c[0] + v.x * c[2], c[1] + v.y * c[2], c[2]];
+    }
+    let sz = Sizes {
+        s: xy(local),
+        g,
+        w: local.iter().map(|h| h[2].abs()).fold(0.0, f64::max),
+        n: n as f64,
+    };
+    let (eh, ek) = (sz.hodograph(), sz.curvature());
+    // The hodograph `x.derivative().scale(w)` and `(X'Y'' − Y'X'')·sign(w)`.
+    let d = (n - 1) as f64;
+    let mut nx = [0.0; SMALL];
+    let mut ny = [0.0; SMALL];
+    for i in 0..n - 1 {
+        nx[i] = d * (local[i + 1][0] - local[i][0]) * w;
+        ny[i] = d * (local[i + 1][1] - local[i][1]) * w;
+    }
+    let (mut x, mut y) = ([0.0; SMALL], [0.0; SMALL]);
+    for (i, c) in local.iter().enumerate() {
+        x[i] = c[0];
+        y[i] = c[1];
+    }
+    let (mut x1, mut y1, mut x2, mut y2) = ([0.0; SMALL], [0.0; SMALL], [0.0; SMALL], [0.0; SMALL]);
+    let l1 = derivative_into(&x[..n], &mut x1);
+    derivative_into(&y[..n], &mut y1);
+    let l2 = derivative_into(&x1[..l1], &mut x2);
+    derivative_into(&y1[..l1], &mut y2);
+    let (mut a, mut c) = ([0.0; SMALL], [0.0; SMALL]);
+    mul_into(&x1[..l1], &y2[..l2], &mut a);
+    mul_into(&y1[..l1], &x2[..l2], &mut c);
+    let lk = l1 + l2 - 1;
+    let sign = w.signum();
+    let mut k = [0.0; SMALL];
+    for i in 0..lk {
+        k[i] = (a[i] - c[i]) * sign;
+    }
+    let mut cuts = Vec::new();
+    for (p, eps) in [(&nx[..n - 1], eh), (&ny[..n - 1], eh), (&k[..lk], ek)] {
+        if !certainly_no_sign_change(p, eps) {
+            cuts.extend(Bernstein::new(p.to_vec()).sign_changes(eps));
+        }
+    }
+    cuts.sort_by(f64::total_cmp);
+    cuts.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
+    cuts.retain(|&t| t > 1e-12 && t < 1.0 - 1e-12);
+    Some((cuts, curvature_sign(&k[..lk], ek)))
 }
 
 /// The sign of the curvature over a piece: +1, −1, or 0 for a straight piece.
 fn bend_sign(b: &RationalBezier) -> i8 {
     let (b, sz) = local_frame(b);
-    let k = b.curvature_polynomial();
-    let eps = sz.curvature();
-    if k.c.iter().all(|x| x.abs() <= eps) {
+    curvature_sign(&b.curvature_polynomial().c, sz.curvature())
+}
+
+/// The sign of a piece's curvature polynomial, coefficients `k` (to within `eps`).
+fn curvature_sign(k: &[f64], eps: f64) -> i8 {
+    if k.iter().all(|x| x.abs() <= eps) {
         return 0;
     }
-    let m = k.eval(0.5);
+    let m = eval_coefficients(k, 0.5);
     if m.abs() > eps {
         return if m > 0.0 { 1 } else { -1 };
     }
     // The midpoint is a root of a piece without sign change: take the larger coefficient.
-    let big =
-        k.c.iter()
-            .copied()
-            .max_by(|a, b| a.abs().total_cmp(&b.abs()))
-            .unwrap_or(0.0);
+    let big = k
+        .iter()
+        .copied()
+        .max_by(|a, b| a.abs().total_cmp(&b.abs()))
+        .unwrap_or(0.0);
     if big > 0.0 {
         1
     } else {
         -1
+    }
+}
+
+/// Pushes a Bézier piece of curvature sign `bend`: a curve, or where straight a segment
+/// (none where its ends coincide).
+fn push_curve(out: &mut Vec<Piece>, sub: RationalBezier, bend: i8, source: Source) {
+    match bend {
+        0 => {
+            let (p, q) = (sub.point(0.0), sub.point(1.0));
+            if p != q {
+                out.push(Piece::Segment {
+                    from: p,
+                    to: q,
+                    source,
+                })
+            }
+        }
+        s => out.push(Piece::Curve(CurvePiece {
+            bez: sub,
+            circle: None,
+            bend: if s > 0 { Bend::Convex } else { Bend::Concave },
+            source,
+        })),
     }
 }
 
@@ -372,36 +502,29 @@ pub fn pieces_of_arcs(
                 let place = || format!("{prefix} arc {}", origin.index());
                 let parts = positive_weights(b).map_err(|m| PartError::new(place(), m))?;
                 for (pb, a0, a1) in parts {
-                    let mut ts = vec![0.0];
-                    ts.extend(cut_parameters(&pb));
+                    let source = |t0: f64, t1: f64| Source {
+                        arc: i,
+                        origin,
+                        map: ParamMap::Affine {
+                            s0: a0 + (a1 - a0) * t0,
+                            s1: a0 + (a1 - a0) * t1,
+                        },
+                    };
+                    let (cuts, whole_bend) = cuts_and_bend(&pb);
+                    if cuts.is_empty() {
+                        // The one piece is the curve itself (`sub(0, 1)` is a copy), whose
+                        // bend is known: moved, not copied and redone.
+                        push_curve(&mut out, pb, whole_bend, source(0.0, 1.0));
+                        continue;
+                    }
+                    let mut ts = Vec::with_capacity(cuts.len() + 2);
+                    ts.push(0.0);
+                    ts.extend(cuts);
                     ts.push(1.0);
                     for w in ts.windows(2) {
                         let sub = pb.sub(w[0], w[1]);
-                        let s0 = a0 + (a1 - a0) * w[0];
-                        let s1 = a0 + (a1 - a0) * w[1];
-                        let source = Source {
-                            arc: i,
-                            origin,
-                            map: ParamMap::Affine { s0, s1 },
-                        };
-                        let (p, q) = (sub.point(0.0), sub.point(1.0));
-                        match bend_sign(&sub) {
-                            0 => {
-                                if p != q {
-                                    out.push(Piece::Segment {
-                                        from: p,
-                                        to: q,
-                                        source,
-                                    })
-                                }
-                            }
-                            s => out.push(Piece::Curve(CurvePiece {
-                                bez: sub,
-                                circle: None,
-                                bend: if s > 0 { Bend::Convex } else { Bend::Concave },
-                                source,
-                            })),
-                        }
+                        let bend = bend_sign(&sub);
+                        push_curve(&mut out, sub, bend, source(w[0], w[1]));
                     }
                 }
             }
@@ -438,6 +561,48 @@ mod tests {
         let (l, r) = b.split(0.5);
         assert_eq!(bend_sign(&l), -1);
         assert_eq!(bend_sign(&r), 1);
+    }
+
+    /// The heap-free polynomial path finds the same cuts and bends, to the bit, as the
+    /// general one: S-curves, loops, cusps, straight and far-off cubics, quadratics and
+    /// quintics, with weights 1 and not 1.
+    #[test]
+    fn the_polynomial_path_agrees_with_the_general_one() {
+        let shapes: Vec<Vec<(f64, f64)>> = vec![
+            vec![(0.0, 0.0), (1.0, 1.0), (2.0, -1.0), (3.0, 0.0)],
+            vec![(0.0, 0.0), (5.0, 4.0), (-1.0, 4.0), (4.0, 0.0)],
+            vec![(0.0, 0.0), (2.0, 2.0), (0.0, 2.0), (2.0, 0.0)],
+            vec![(0.0, 0.0), (1.0, 1.0), (2.0, 2.0), (3.0, 3.0)],
+            vec![(0.0, 0.0), (0.0, 0.0), (1.0, 1.0), (2.0, 0.0)],
+            vec![
+                (1050.0, 0.0),
+                (1050.0, 0.022),
+                (1049.999999, 0.044),
+                (1049.999997, 0.066),
+            ],
+            vec![(0.0, 0.0), (1.0, 2.0), (3.0, 0.0)],
+            vec![
+                (0.0, 0.0),
+                (1.0, 3.0),
+                (2.0, -3.0),
+                (3.0, 3.0),
+                (4.0, -3.0),
+                (5.0, 0.0),
+            ],
+        ];
+        let mut cut = 0;
+        for pts in &shapes {
+            for w in [1.0, 3.0, 1e-3, -2.0] {
+                let p: Vec<Point> = pts.iter().map(|&(x, y)| Point::new(x, y)).collect();
+                let b = RationalBezier::from_weighted(&p, &vec![w; p.len()]);
+                let fast = polynomial_cuts_and_bend(&b).expect("a polynomial curve");
+                assert_eq!(fast, general_cuts_and_bend(&b), "{pts:?}, w {w}");
+                cut += fast.0.len();
+            }
+        }
+        assert!(cut > 8, "{cut} cuts: the curves must be cut somewhere");
+        let quarter = RationalBezier::quarter_circle();
+        assert!(polynomial_cuts_and_bend(&quarter).is_none());
     }
 
     #[test]

@@ -440,7 +440,7 @@ pub fn curved_hull(pieces: &[Piece], tol: &Tolerance) -> Hull {
     } else {
         merge_all(&leaves, tol)
     };
-    hull_of_chain(&chain)
+    hull_of_chain(chain)
 }
 
 /// The leaves of the divide-and-conquer merge: the whole boundary as one closed convex
@@ -677,19 +677,12 @@ fn merge_all(leaves: &[Chain], tol: &Tolerance) -> Chain {
     }
 }
 
-/// The hull's feature list from a convex chain.
-fn hull_of_chain(c: &Chain) -> Hull {
-    let edges: Vec<Edge> = c
-        .edges
-        .iter()
-        .map(|e| match e {
-            HEdge::Seg(..) => Edge::Segment,
-            HEdge::Arc(a) => Edge::Arc(a.clone()),
-        })
-        .collect();
+/// The hull's feature list from a convex chain (its arcs moved into the hull, not
+/// copied).
+fn hull_of_chain(c: Chain) -> Hull {
     let vertices: Vec<Point> = c.edges.iter().map(HEdge::start).collect();
-    let mut breaks = Vec::with_capacity(2 * edges.len() + 1);
-    let mut tangents = Vec::with_capacity(2 * edges.len() + 1);
+    let mut breaks = Vec::with_capacity(2 * c.edges.len() + 1);
+    let mut tangents = Vec::with_capacity(2 * c.edges.len() + 1);
     let mut normals = Normals::default();
     for e in &c.edges {
         let (t0, t1) = e.tangents();
@@ -702,6 +695,14 @@ fn hull_of_chain(c: &Chain) -> Hull {
         breaks.push(b0 + TURN);
         tangents.push(tangents[0]);
     }
+    let edges: Vec<Edge> = c
+        .edges
+        .into_iter()
+        .map(|e| match e {
+            HEdge::Seg(..) => Edge::Segment,
+            HEdge::Arc(a) => Edge::Arc(a),
+        })
+        .collect();
     Hull {
         vertices,
         edges,
@@ -768,7 +769,7 @@ mod tests {
         let leaves = leaves(&pieces, &part.tolerance);
         assert_eq!(leaves.len(), 1);
         // The chain is the hull: every boundary point within it, on its support lines.
-        let hull = hull_of_chain(&leaves[0]);
+        let hull = hull_of_chain(leaves[0].clone());
         let segments = hull
             .edges
             .iter()

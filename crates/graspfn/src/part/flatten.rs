@@ -1,7 +1,8 @@
 //! Curved boundaries flattened for the simplicity test: polylines whose every chord
 //! stays within a given distance of the arc it replaces (never used to find extrema).
 
-use crate::curve::arc::{Arc, RationalBezier};
+use crate::curve::arc::{point_of, Arc, RationalBezier, MAX_DEGREE};
+use crate::curve::bezier::split_ctrl;
 use crate::curve::piece::positive_weights;
 use crate::geom::{orient, Point};
 use crate::part::boundary::Loop;
@@ -85,12 +86,17 @@ fn flatten_arc(a: &Arc, flat: f64, out: &mut Vec<Point>) {
 }
 
 fn flatten_bezier(b: &RationalBezier, flat: f64, depth: u32, out: &mut Vec<Point>) {
-    let p0 = b.point(0.0);
-    let p1 = b.point(1.0);
+    flatten_ctrl(&b.ctrl, flat, depth, out)
+}
+
+/// [`flatten_bezier`] on control points: the halves on the stack for the degrees the
+/// reader takes (the same points as split into curves on the heap).
+fn flatten_ctrl(c: &[[f64; 3]], flat: f64, depth: u32, out: &mut Vec<Point>) {
+    let p0 = point_of(c, 0.0);
+    let p1 = point_of(c, 1.0);
     let chord = p1 - p0;
     let len = chord.hypot();
-    let far = b
-        .ctrl
+    let far = c
         .iter()
         .map(|c| {
             let q = Point::new(c[0] / c[2], c[1] / c[2]) - p0;
@@ -105,9 +111,18 @@ fn flatten_bezier(b: &RationalBezier, flat: f64, depth: u32, out: &mut Vec<Point
         out.push(p0);
         return;
     }
-    let (l, r) = b.split(0.5);
-    flatten_bezier(&l, flat, depth + 1, out);
-    flatten_bezier(&r, flat, depth + 1, out);
+    let n = c.len();
+    if n > MAX_DEGREE + 1 {
+        let (l, r) = RationalBezier { ctrl: c.to_vec() }.split(0.5);
+        flatten_ctrl(&l.ctrl, flat, depth + 1, out);
+        flatten_ctrl(&r.ctrl, flat, depth + 1, out);
+        return;
+    }
+    let mut l = [[0.0; 3]; MAX_DEGREE + 1];
+    let mut r = [[0.0; 3]; MAX_DEGREE + 1];
+    split_ctrl(c, 0.5, &mut l[..n], &mut r[..n]);
+    flatten_ctrl(&l[..n], flat, depth + 1, out);
+    flatten_ctrl(&r[..n], flat, depth + 1, out);
 }
 
 /// Is `p` strictly inside the simple polygon (crossing number)?

@@ -11,7 +11,7 @@ use crate::geom::{bounding_box, orient, Point};
 use crate::part::boundary::{Loop, LoopInput, Part, ARC_LIMIT, COORDINATE_LIMIT};
 use crate::part::flatten::{flatten_loop, inside_polygon, FLATNESS};
 use crate::part::frame::Frame;
-use crate::part::mass::loop_moments;
+use crate::part::mass::arc_moments;
 use crate::part::simple::{find_crossing_in, star_simple_by};
 use crate::tolerance::Tolerance;
 
@@ -253,9 +253,17 @@ fn loop_len(l: &LoopInput) -> usize {
 fn loop_box(l: &LoopInput) -> (Point, Point) {
     match l {
         LoopInput::Polygon(p) => bounding_box(p.iter().copied()),
-        LoopInput::Arcs(arcs) => bounding_box(arcs.iter().flat_map(|a| match a {
-            Arc::Segment { from, to } => vec![*from, *to],
-            _ => a.sample(16),
+        // A segment's ends, a curve's 17 samples (those of `Arc::sample(16)`), with no
+        // vector per arc.
+        LoopInput::Arcs(arcs) => bounding_box(arcs.iter().flat_map(|a| {
+            let (ends, samples) = match a {
+                Arc::Segment { from, to } => (Some([*from, *to]), 0),
+                _ => (None, 17),
+            };
+            let curve = (0..=16)
+                .take(samples)
+                .map(move |i| a.point(i as f64 / 16.0));
+            ends.into_iter().flatten().chain(curve)
         })),
     }
 }
@@ -287,6 +295,13 @@ fn check_numbers(l: &LoopInput, prefix: &str) -> Result<(), PartError> {
         }
         LoopInput::Arcs(arcs) => {
             for (i, a) in arcs.iter().enumerate() {
+                if let Arc::Bezier(b) = a {
+                    // `Arc::coordinates`' numbers in its order, without a vector per arc.
+                    for &x in b.ctrl.iter().flatten() {
+                        check_number(x, || namer.item(i))?;
+                    }
+                    continue;
+                }
                 for x in a.coordinates() {
                     check_number(x, || namer.item(i))?;
                 }
@@ -356,7 +371,11 @@ fn orient_loop(l: Loop, place: &str, tol: &Tolerance) -> Result<Loop, PartError>
             0.5 * s
         }
     } else {
-        loop_moments(&frame.loop_to_local(&l), Point::ZERO).area
+        // `loop_moments` of the loop moved into the frame, each arc moved as it is
+        // integrated (the same sum, without a copy of the loop).
+        l.arcs.iter().fold(0.0, |area, a| {
+            area + arc_moments(&frame.arc_to_local(a), Point::ZERO).0
+        })
     };
     if area.abs() <= tol.area * scale * scale {
         return Err(PartError::new(place, "the boundary encloses zero area"));
