@@ -363,9 +363,20 @@ fn tune_malloc() {
     }
 }
 
+/// Lets a closed standard output (`graspfn plan big.json | head`) end the command
+/// quietly, as it ends other tools, instead of a print failing as an internal error.
+fn quiet_broken_pipe() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: restores the default action of one signal; no other thread exists yet.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}
+
 fn run(cli: Cli) -> ExitCode {
     if !matches!(cli.command, Command::Serve(_)) {
         tune_malloc();
+        quiet_broken_pipe();
     }
     match cli.command {
         Command::Analyze { part, json, read } => {
