@@ -5,6 +5,8 @@
 //! spacing (the server tests' slow part, plans of about 0.75·n actions: every stage
 //! scans). Each part is analysed once, outside the timed loop.
 //!
+//! Then the check of the random circles' plans (`-- check`).
+//!
 //! `cargo bench -p graspfn --bench planner` (`-- random` or `-- jittered` for one family;
 //! the jittered 128 000 takes about a minute a plan); the figures are in the doc comment of
 //! `plan::pairs`.
@@ -61,5 +63,25 @@ fn planner(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, planner);
+/// The check of a long plan (`verify::check_plan`: the interval proof of
+/// `verify::interval`, then the simulation on a sample of starts within its budget), on
+/// the random-angle circles' push-grasp plans.
+fn check(c: &mut Criterion) {
+    let mut g = c.benchmark_group("push-grasp plan check, random circle");
+    g.sampling_mode(SamplingMode::Flat)
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(1))
+        .measurement_time(Duration::from_secs(5));
+    for n in [16_000usize, 32_000, 64_000, 128_000] {
+        let part = parse_part(&circle(n, false)).expect("part");
+        let a = analyze(&part).expect("analysis");
+        let p = plan::plan(a.transfer(PlanKind::PushGrasp)).expect("plan");
+        g.bench_with_input(BenchmarkId::from_parameter(n), &p, |b, p| {
+            b.iter(|| graspfn::verify::check_plan(&a, p).expect("a right plan"))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, planner, check);
 criterion_main!(benches);

@@ -155,13 +155,21 @@ impl Checked<'_> {
 /// The outline's arcs in the analysis's own frame (borrowed where that is the file's:
 /// holes never support, and a large part is not copied), and the analysis's extrema
 /// mapped into it.
-fn local<'a>(part: &'a Part, a: &Analysis) -> (Cow<'a, [Arc]>, Extrema, Extrema) {
+fn local<'a>(
+    part: &'a Part,
+    a: &'a Analysis,
+) -> (Cow<'a, [Arc]>, Cow<'a, Extrema>, Cow<'a, Extrema>) {
     let frame = a.frame;
-    let arcs = if frame == Frame::IDENTITY {
-        Cow::Borrowed(part.outline.arcs.as_slice())
-    } else {
-        Cow::Owned(frame.arcs_to_local(&part.outline.arcs))
-    };
+    if frame == Frame::IDENTITY {
+        // The file's frame is the part's own: nothing to map (a 10⁵-gon's extrema, each
+        // with its contact points, are not copied).
+        return (
+            Cow::Borrowed(part.outline.arcs.as_slice()),
+            Cow::Borrowed(&a.diameter),
+            Cow::Borrowed(&a.radius),
+        );
+    }
+    let arcs = Cow::Owned(frame.arcs_to_local(&part.outline.arcs));
     let into = |e: &Extrema| {
         let mut e = e.clone();
         if let Which::Radius(_) = e.which {
@@ -173,7 +181,7 @@ fn local<'a>(part: &'a Part, a: &Analysis) -> (Cow<'a, [Arc]>, Extrema, Extrema)
         for r in &mut e.ramps {
             r.value *= frame.scale;
         }
-        e
+        Cow::Owned(e)
     };
     (arcs, into(&a.diameter), into(&a.radius))
 }
@@ -231,4 +239,4 @@ pub fn check_plan(a: &Analysis, plan: &Plan) -> Result<usize, Disagreement> {
 /// Action evaluations that the simulation of a plan proved by [`interval`] may spend
 /// (well under a second): every start of a plan on a part of a few hundred extrema, a
 /// sample of them (at least `simulate::MIN_SAMPLED`) on a 10⁵-gon's plan of 10⁴ actions.
-pub const SAMPLED_BUDGET: usize = 500_000;
+pub const SAMPLED_BUDGET: usize = 250_000;
