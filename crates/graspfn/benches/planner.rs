@@ -11,7 +11,10 @@
 //! the jittered 128 000 takes about a minute a plan); the figures are in the doc comment of
 //! `plan::pairs`.
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, SamplingMode};
+use criterion::measurement::WallTime;
+use criterion::{
+    criterion_group, criterion_main, BenchmarkGroup, BenchmarkId, Criterion, SamplingMode,
+};
 use graspfn::read::json::parse_part;
 use graspfn::{analyze, plan, PlanKind};
 use std::time::Duration;
@@ -44,14 +47,22 @@ fn circle(n: usize, jittered: bool) -> String {
     format!("{{\"name\": \"circle\", \"polygon\": [{}]}}", pts.join(","))
 }
 
+/// The circles' sizes.
+const SIZES: [usize; 4] = [16_000, 32_000, 64_000, 128_000];
+
+/// Ten flat samples with no warm-up: each run takes up to a minute.
+fn few_long_samples(g: &mut BenchmarkGroup<'_, WallTime>) {
+    g.sampling_mode(SamplingMode::Flat)
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(1))
+        .measurement_time(Duration::from_secs(5));
+}
+
 fn planner(c: &mut Criterion) {
     for (family, jittered) in [("random", false), ("jittered", true)] {
         let mut g = c.benchmark_group(format!("push-grasp plan, {family} circle"));
-        g.sampling_mode(SamplingMode::Flat)
-            .sample_size(10)
-            .warm_up_time(Duration::from_millis(1))
-            .measurement_time(Duration::from_secs(5));
-        for n in [16_000usize, 32_000, 64_000, 128_000] {
+        few_long_samples(&mut g);
+        for n in SIZES {
             let part = parse_part(&circle(n, jittered)).expect("part");
             let a = analyze(&part).expect("analysis");
             let f = a.transfer(PlanKind::PushGrasp);
@@ -68,11 +79,8 @@ fn planner(c: &mut Criterion) {
 /// the random-angle circles' push-grasp plans.
 fn check(c: &mut Criterion) {
     let mut g = c.benchmark_group("push-grasp plan check, random circle");
-    g.sampling_mode(SamplingMode::Flat)
-        .sample_size(10)
-        .warm_up_time(Duration::from_millis(1))
-        .measurement_time(Duration::from_secs(5));
-    for n in [16_000usize, 32_000, 64_000, 128_000] {
+    few_long_samples(&mut g);
+    for n in SIZES {
         let part = parse_part(&circle(n, false)).expect("part");
         let a = analyze(&part).expect("analysis");
         let p = plan::plan(a.transfer(PlanKind::PushGrasp)).expect("plan");
