@@ -7,11 +7,11 @@
 //! 'boundary', or anything it does not expect, and it gives up (`None`), so that the
 //! careful reading ([`crate::read::json::walk`]) reads the file again and names the
 //! error's place exactly as it always has. What it takes it takes to the same part:
-//! numbers go through `serde_json`'s own parser either way, arcs through the same
-//! [`walk::arc`], and the rest of the object (name, units, holes, center of mass)
+//! numbers go through `serde_json`'s own parser either way, arcs (but plain Bézier
+//! arcs, [`FileArc`]) through the same [`walk::arc`], and the rest of the object (name, units, holes, center of mass)
 //! through the same [`walk::input_from_object`].
 
-use crate::curve::arc::Arc;
+use crate::curve::arc::{Arc, RationalBezier, MAX_DEGREE};
 use crate::geom::Point;
 use crate::part::LoopInput;
 use crate::read::input::PartInput;
@@ -116,7 +116,7 @@ impl<'de> DeserializeSeed<'de> for PolygonSeed {
     }
 }
 
-/// A list of arcs, each read from its own small value by [`walk::arc`].
+/// A list of arcs ([`FileArc`]).
 struct Boundary(Vec<Arc>);
 
 impl<'de> Deserialize<'de> for Boundary {
@@ -129,14 +129,66 @@ impl<'de> Deserialize<'de> for Boundary {
             }
             fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Boundary, A::Error> {
                 let mut arcs = Vec::with_capacity(seq.size_hint().unwrap_or(0).min(1 << 20));
-                while let Some(Strict(v)) = seq.next_element()? {
-                    // The place is only for the message, which this reading never shows.
-                    arcs.push(walk::arc(&v, "").map_err(|_| give_up())?);
+                while let Some(FileArc(a)) = seq.next_element()? {
+                    arcs.push(a);
                 }
                 Ok(Boundary(arcs))
             }
         }
         d.deserialize_seq(V)
+    }
+}
+
+/// One arc: a plain Bézier arc (the keys `type`, `bezier`, and `points`, nothing else)
+/// straight into its points, as most drawings' arcs are (a value tree per arc cost a
+/// dozen heap blocks); any other through its value, rebuilt, by [`walk::arc`].
+struct FileArc(Arc);
+
+impl<'de> Deserialize<'de> for FileArc {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<FileArc, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = FileArc;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("an arc")
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<FileArc, A::Error> {
+                let mut points: Option<Vec<[f64; 2]>> = None;
+                let mut rest = Map::new();
+                while let Some(key) = map.next_key::<String>()? {
+                    if rest.contains_key(&key) || (key == "points" && points.is_some()) {
+                        return Err(give_up());
+                    }
+                    if key == "points" {
+                        // Not a list of pairs of numbers: no arc takes it (the careful
+                        // reading says why).
+                        points = Some(map.next_value()?);
+                    } else {
+                        let Strict(v) = map.next_value()?;
+                        rest.insert(key, v);
+                    }
+                }
+                let plain =
+                    rest.len() == 1 && rest.get("type").and_then(Value::as_str) == Some("bezier");
+                let arc = match points {
+                    Some(p) if plain && (2..=MAX_DEGREE + 1).contains(&p.len()) => {
+                        let pts: Vec<Point> = p.iter().map(|&[x, y]| Point::new(x, y)).collect();
+                        Arc::Bezier(RationalBezier::from_points(&pts))
+                    }
+                    points => {
+                        if let Some(p) = points {
+                            let list = p.iter().map(|&[x, y]| Value::from(vec![x, y])).collect();
+                            rest.insert("points".into(), Value::Array(list));
+                        }
+                        // The place is only for the message, which this reading never
+                        // shows.
+                        walk::arc(&Value::Object(rest), "").map_err(|_| give_up())?
+                    }
+                };
+                Ok(FileArc(arc))
+            }
+        }
+        d.deserialize_map(V)
     }
 }
 
@@ -168,6 +220,9 @@ mod tests {
         out.push(br#"{"polygon": [[0,0],[1,0,5],[0,1]]}"#.to_vec());
         out.push(br#"{"polygon": [[0,0],[1e400,0],[0,1]]}"#.to_vec());
         out.push(br#"{"name": 3, "polygon": [[0,0],[1,0],[0,1]]}"#.to_vec());
+        // Bezier arcs, plain and not: weights, another key, a polynomial between.
+        out.push(br#"{"boundary": [{"type": "bezier", "points": [[0,0],[1,-1],[2,0]]}, {"points": [[2,0],[3,1.5e0],[1,2]], "type": "bezier", "weights": [1, 2, 1]}, {"type": "bezier", "points": [[1,2],[-0,1.0]], "note": "x"}, {"type": "polynomial", "x": [-0.0, 0], "y": [1, -1]}]}"#.to_vec());
+        out.push(br#"{"boundary": [{"type": "bezier", "points": [[0,0],[4,0]]}, {"type": "bezier", "points": [[4,0],[4,4],[0,4]]}, {"type": "segment", "from": [0,4], "to": [0,0]}], "name": "b"}"#.to_vec());
         out.push(br#"{"x": {"a": 1, "a": 2}, "polygon": [[0,0],[1,0],[0,1]]}"#.to_vec());
         out
     }
