@@ -60,7 +60,7 @@ fn proved(a: &Analysis, plan: &Plan) -> bool {
         return false;
     };
     let tol = agreement(plan, error);
-    let ok = prove(plan, &squeeze, &push, checked_error(plan), error, tol).is_ok();
+    let ok = prove(plan, &squeeze, &push, checked_error(plan), tol).is_ok();
     if ok {
         assert!(
             simulated(a, plan, tol),

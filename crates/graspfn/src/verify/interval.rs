@@ -15,19 +15,23 @@
 //!
 //! **The first action.** From every start the first action ends at one of the map's
 //! rest values `V` (each falling or rising run's rest, each ramp's interval), whatever
-//! its angle. Modulo the plan's symmetry `t` (the map commutes with a turn by `t`, within
-//! the symmetry error checked by [`crate::verify::symmetry`]) those values lie on a
-//! circle of length `t`; the complement of their largest gap is an arc, and every start
-//! ends, modulo `t`, in it. From there on the interval is carried as above; after the
-//! last action the rest angles it allows must all lie within the tolerance of the plan's
-//! final angle, modulo `t`. Ends are widened by the symmetry error and a rounding pad at
-//! every step, so that an end on a discontinuity counts both ways.
+//! its angle. Modulo the plan's symmetry `t`, those values lie on a circle of length
+//! `t`; the complement of their largest gap is an arc, and every start ends, modulo `t`,
+//! in it. From there on the interval is carried as above, orientations known only
+//! modulo `t`: so each end is taken over every copy, `min_j R(x_lo + jt) − jt` and
+//! `max_j R(x_hi + jt) − jt` for the `turn / t` copies `j` (each lift is monotone). No
+//! equivariance is assumed (the symmetry's probes look inside runs, and a step of one
+//! copy a hair from its twin's would slip between them). After the last action the
+//! rest angles it allows must all lie within the tolerance of the plan's final angle,
+//! modulo `t`. Ends are widened by a rounding pad at every step, so that an end on a
+//! discontinuity counts both ways.
 //!
 //! This is a proof for the rest maps; the simulation ([`crate::verify::simulate`]) still
 //! runs beside it on sampled starts, as a check of those maps' own bookkeeping.
 
 use crate::plan::{Plan, PlanKind};
 use crate::verify::simulate::{act, Rest};
+use std::f64::consts::{PI, TAU};
 
 /// Radians by which every interval end is widened (rounding of the lifted angles).
 const PAD: f64 = 1e-12;
@@ -39,18 +43,20 @@ const PAD: f64 = 1e-12;
 /// plan to the same end through different steps), with one interval per rest value,
 /// merged where they meet, while their number times the plan's length stays within
 /// [`PIECES_BUDGET`].
-pub fn prove(
-    plan: &Plan,
-    squeeze: &Rest,
-    push: &Rest,
-    m: f64,
-    symmetry_error: f64,
-    tol: f64,
-) -> Result<(), String> {
+pub fn prove(plan: &Plan, squeeze: &Rest, push: &Rest, m: f64, tol: f64) -> Result<(), String> {
     let t = plan.symmetry;
     if plan.actions.is_empty() {
         return Err("the plan has no action".into());
     }
+    let turn = match plan.kind {
+        PlanKind::Squeeze => PI,
+        PlanKind::PushGrasp => TAU,
+    };
+    let copies = (turn / t).round();
+    if !(copies >= 1.0 && (copies * t - turn).abs() <= 1e-9 * turn) {
+        return Err("the symmetry is not a whole fraction of a turn".into());
+    }
+    let copies = copies as usize;
     let values = match plan.kind {
         PlanKind::Squeeze => squeeze.images(),
         PlanKind::PushGrasp => push
@@ -62,17 +68,15 @@ pub fn prove(
     let Some(arc) = covering_arc(&values, t) else {
         return Err("the first action's rest values leave no gap".into());
     };
-    let carry = |pieces: Vec<(f64, f64)>, budget: usize| {
-        carry(plan, squeeze, push, m, symmetry_error, pieces, budget)
-    };
-    let one = carry(vec![arc], usize::MAX);
+    let carry = |pieces: Vec<(f64, f64)>| carry(plan, squeeze, push, m, copies, pieces);
+    let one = carry(vec![arc]);
     if one.as_ref().is_ok_and(|ends| ends_agree(plan, ends, tol)) {
         return Ok(());
     }
-    let ends = if values.len().saturating_mul(plan.actions.len()) <= PIECES_BUDGET {
-        carry(merged(values, t, 0.0), PIECES_BUDGET)?
-    } else {
-        one?
+    let ends = match one {
+        Err(e) if e == OVER_BUDGET => return Err(e),
+        _ if values.len() > 1 => carry(merged(values, t, 0.0))?,
+        one => one?,
     };
     if ends_agree(plan, &ends, tol) {
         return Ok(());
@@ -91,8 +95,11 @@ pub fn prove(
     ))
 }
 
-/// Pieces times actions that the proof by one interval per rest value may carry.
+/// Rest evaluations (pieces, times copies, times actions) that a proof may spend.
 pub const PIECES_BUDGET: usize = 20_000_000;
+
+/// Why a proof stopped at [`PIECES_BUDGET`].
+const OVER_BUDGET: &str = "too many separate orientations to carry";
 
 /// The rest angles after the plan's last action, from `pieces`, the rest angles after
 /// its first (lifted intervals, modulo the symmetry): each carried through the later
@@ -102,19 +109,29 @@ fn carry(
     squeeze: &Rest,
     push: &Rest,
     m: f64,
-    symmetry_error: f64,
+    copies: usize,
     mut pieces: Vec<(f64, f64)>,
-    budget: usize,
 ) -> Result<Vec<(f64, f64)>, String> {
     let t = plan.symmetry;
     let map = |x: f64| act(plan.kind, squeeze, push, x);
-    let pad = PAD + symmetry_error;
+    // The least (most) rest over the copies of a jaw direction, brought back by theirs.
+    let low = |x: f64| {
+        (0..copies)
+            .map(|j| map(x + j as f64 * t) - j as f64 * t)
+            .fold(f64::INFINITY, f64::min)
+    };
+    let high = |x: f64| {
+        (0..copies)
+            .map(|j| map(x + j as f64 * t) - j as f64 * t)
+            .fold(f64::NEG_INFINITY, f64::max)
+    };
+    let pad = PAD;
     let mut spent = 0usize;
     for w in plan.actions.windows(2) {
         let (alpha, a) = (w[0], w[1]);
-        spent = spent.saturating_add(pieces.len());
-        if spent > budget {
-            return Err("too many separate orientations to carry".into());
+        spent = spent.saturating_add(pieces.len().saturating_mul(2 * copies));
+        if spent > PIECES_BUDGET {
+            return Err(OVER_BUDGET.into());
         }
         for p in &mut pieces {
             // World rotations after the previous action, then this action's jaw
@@ -129,7 +146,7 @@ fn carry(
                     (x_hi - x_lo).to_degrees()
                 ));
             }
-            *p = (map(x_lo), map(x_hi));
+            *p = (low(x_lo), high(x_hi));
         }
         pieces = merged(pieces, t, pad);
     }
@@ -140,12 +157,12 @@ fn carry(
 /// modulo the symmetry.
 fn ends_agree(plan: &Plan, ends: &[(f64, f64)], tol: f64) -> bool {
     let t = plan.symmetry;
-    let off = |r: f64| {
-        let d = (r - plan.final_angle).rem_euclid(t);
-        d.min(t - d)
-    };
-    ends.iter()
-        .all(|&(lo, hi)| hi - lo <= 2.0 * tol && off(lo) <= tol && off(hi) <= tol)
+    ends.iter().all(|&(lo, hi)| {
+        // Where the piece starts past the final angle's nearest copy (signed), and then
+        // the whole piece from there within the tolerance.
+        let s = (lo - plan.final_angle + 0.5 * t).rem_euclid(t) - 0.5 * t;
+        s >= -tol && s + (hi - lo) <= tol
+    })
 }
 
 /// The pieces modulo `t`, sorted, those within `pad` of each other merged.
@@ -171,13 +188,24 @@ fn merged(pieces: Vec<(f64, f64)>, t: f64, pad: f64) -> Vec<(f64, f64)> {
 /// The least arc holding every piece `[lo, hi]` modulo `t`, as lifted ends `(a, b)`,
 /// `b − a < t`; `None` if the pieces cover the whole circle.
 pub fn covering_arc(pieces: &[(f64, f64)], t: f64) -> Option<(f64, f64)> {
-    let mut ps: Vec<(f64, f64)> = pieces
+    let reduced: Vec<(f64, f64)> = pieces
         .iter()
         .map(|&(lo, hi)| {
             let l = lo.rem_euclid(t);
             (l, l + (hi - lo).max(0.0))
         })
         .collect();
+    // On the circle `[0, t)`: a piece reaching past `t` also covers the start.
+    let mut ps = Vec::with_capacity(reduced.len() + 1);
+    for &(lo, hi) in &reduced {
+        if hi - lo >= t {
+            return None;
+        }
+        ps.push((lo, hi.min(t)));
+        if hi > t {
+            ps.push((0.0, hi - t));
+        }
+    }
     ps.sort_by(|a, b| a.0.total_cmp(&b.0));
     let (&(first, _), _) = ps.split_first()?;
     // The widest gap between the end reached so far and the next piece's start, and the
@@ -194,14 +222,18 @@ pub fn covering_arc(pieces: &[(f64, f64)], t: f64) -> Option<(f64, f64)> {
     if wrap > best.map_or(0.0, |b| b.0) {
         best = Some((wrap, first, reach));
     }
-    let (gap, a, b) = best?;
+    let (gap, a, mut b) = best?;
+    // Every piece whole from the arc's start (the rounding of the reduction aside, the
+    // end it already has).
+    for &(lo, hi) in &reduced {
+        b = b.max(a + (lo - a).rem_euclid(t) + (hi - lo));
+    }
     (gap > 0.0 && b - a < t).then_some((a, b))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::f64::consts::TAU;
 
     #[test]
     fn the_covering_arc_is_the_complement_of_the_widest_gap() {
@@ -222,6 +254,10 @@ mod tests {
         // An interval over the whole circle, or pieces that cover it.
         assert_eq!(covering_arc(&[(0.0, 7.0)], 7.0), None);
         assert_eq!(covering_arc(&[(0.0, 4.0), (3.5, 7.5)], 7.0), None);
+        // A piece that wraps past the end covers the start of the circle: the arc holds
+        // it whole.
+        let a = covering_arc(&[(0.2, 0.2), (3.0, 3.0), (4.0, 10.0)], 7.0).unwrap();
+        assert_eq!(a, (4.0, 10.0));
         // One point: an arc of no width.
         assert_eq!(covering_arc(&[(3.0, 3.0)], 7.0), Some((3.0, 3.0)));
     }

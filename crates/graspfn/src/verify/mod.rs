@@ -203,6 +203,10 @@ pub fn check_analysis(part: &Part, a: &Analysis) -> Result<Certificate, Disagree
 /// which the plan claims to orient the part ([`symmetry`]). Returns how many runs were
 /// made.
 pub fn check_plan(a: &Analysis, plan: &Plan) -> Result<usize, Disagreement> {
+    // The rest maps are monotone, and periodic by a whole turn of the action, only for
+    // extrema in increasing order over one period of the function they claim.
+    in_order(&a.diameter, PI)?;
+    in_order(&a.radius, TAU)?;
     let squeeze = simulate::Rest::new(&a.diameter);
     let push = simulate::Rest::new(&a.radius);
     let t = plan.symmetry;
@@ -231,9 +235,36 @@ pub fn check_plan(a: &Analysis, plan: &Plan) -> Result<usize, Disagreement> {
     // budget of action evaluations; else it runs on every start, as it always has.
     let m = simulate::checked_error(plan);
     let tol = simulate::agreement(plan, error);
-    let proved = interval::prove(plan, &squeeze, &push, m, error, tol).is_ok();
+    let proved = interval::prove(plan, &squeeze, &push, m, tol).is_ok();
     let budget = proved.then_some(SAMPLED_BUDGET);
     simulate::check_plan(plan, &squeeze, &push, first, error, budget)
+}
+
+/// Refuses extrema of `e` not strictly increasing over one period `period`, or of
+/// another period.
+fn in_order(e: &Extrema, period: f64) -> Result<(), Disagreement> {
+    let name = match e.which {
+        Which::Diameter => "diameter",
+        Which::Radius(_) => "radius",
+    };
+    if e.period != period {
+        return Err(Disagreement(format!(
+            "the {name} function is reported with a period of {:.6}°, not {:.0}°",
+            e.period.to_degrees(),
+            period.to_degrees()
+        )));
+    }
+    let x = &e.extrema;
+    let ordered = x.windows(2).all(|w| w[0].angle < w[1].angle)
+        && x.first()
+            .zip(x.last())
+            .is_none_or(|(f, l)| l.angle < f.angle + period);
+    if !ordered {
+        return Err(Disagreement(format!(
+            "the extrema of the {name} function are not in increasing order over one period"
+        )));
+    }
+    Ok(())
 }
 
 /// Action evaluations that the simulation of a plan proved by [`interval`] may spend

@@ -192,8 +192,9 @@ pub fn check_plan(
     let runs = budget.map_or(usize::MAX, |b| (b / n.max(1)).max(MIN_SAMPLED));
     let stride = (patterns.len() * starts.len()).div_ceil(runs).max(1);
     let mut count = 0;
-    for errors in &patterns {
-        for &phi0 in starts.iter().step_by(stride) {
+    for (k, errors) in patterns.iter().enumerate() {
+        // Each pattern its own share of the starts (with no margin, all are alike).
+        for &phi0 in starts.iter().skip(k % stride).step_by(stride) {
             crate::cancel::checkpoint();
             let mut phi = phi0;
             let mut last = 0.0;
