@@ -17,9 +17,11 @@
 
 pub mod antipodal;
 pub mod bridge;
+pub mod chain;
 pub mod curved;
 pub mod feature;
 pub mod polygon;
+pub mod runs;
 
 use crate::curve::piece::pieces_of_arcs;
 use crate::error::PartError;
