@@ -114,18 +114,8 @@ fn carry(
 ) -> Result<Vec<(f64, f64)>, String> {
     let t = plan.symmetry;
     let map = |x: f64| act(plan.kind, squeeze, push, x);
-    // The least (most) rest over the copies of a jaw direction, brought back by theirs.
-    let low = |x: f64| {
-        (0..copies)
-            .map(|j| map(x + j as f64 * t) - j as f64 * t)
-            .fold(f64::INFINITY, f64::min)
-    };
-    let high = |x: f64| {
-        (0..copies)
-            .map(|j| map(x + j as f64 * t) - j as f64 * t)
-            .fold(f64::NEG_INFINITY, f64::max)
-    };
-    let pad = PAD;
+    // The rests from every copy of a jaw direction, each brought back by its copy's turn.
+    let rests = |x: f64| (0..copies).map(move |j| map(x + j as f64 * t) - j as f64 * t);
     let mut spent = 0usize;
     for w in plan.actions.windows(2) {
         let (alpha, a) = (w[0], w[1]);
@@ -136,7 +126,7 @@ fn carry(
         for p in &mut pieces {
             // World rotations after the previous action, then this action's jaw
             // directions.
-            let (lo, hi) = (alpha - m - p.1 - pad, alpha + m - p.0 + pad);
+            let (lo, hi) = (alpha - m - p.1 - PAD, alpha + m - p.0 + PAD);
             let (x_lo, x_hi) = (a - m - hi, a + m - lo);
             if x_hi - x_lo >= t {
                 return Err(format!(
@@ -146,9 +136,11 @@ fn carry(
                     (x_hi - x_lo).to_degrees()
                 ));
             }
-            *p = (low(x_lo), high(x_hi));
+            let low = rests(x_lo).fold(f64::INFINITY, f64::min);
+            let high = rests(x_hi).fold(f64::NEG_INFINITY, f64::max);
+            *p = (low, high);
         }
-        pieces = merged(pieces, t, pad);
+        pieces = merged(pieces, t, PAD);
     }
     Ok(pieces)
 }
@@ -167,13 +159,7 @@ fn ends_agree(plan: &Plan, ends: &[(f64, f64)], tol: f64) -> bool {
 
 /// The pieces modulo `t`, sorted, those within `pad` of each other merged.
 fn merged(pieces: Vec<(f64, f64)>, t: f64, pad: f64) -> Vec<(f64, f64)> {
-    let mut ps: Vec<(f64, f64)> = pieces
-        .into_iter()
-        .map(|(lo, hi)| {
-            let l = lo.rem_euclid(t);
-            (l, l + (hi - lo).max(0.0))
-        })
-        .collect();
+    let mut ps = reduced(&pieces, t);
     ps.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut out: Vec<(f64, f64)> = Vec::with_capacity(ps.len());
     for p in ps {
@@ -185,16 +171,21 @@ fn merged(pieces: Vec<(f64, f64)>, t: f64, pad: f64) -> Vec<(f64, f64)> {
     out
 }
 
-/// The least arc holding every piece `[lo, hi]` modulo `t`, as lifted ends `(a, b)`,
-/// `b − a < t`; `None` if the pieces cover the whole circle.
-pub fn covering_arc(pieces: &[(f64, f64)], t: f64) -> Option<(f64, f64)> {
-    let reduced: Vec<(f64, f64)> = pieces
+/// Each piece moved by whole turns of `t` to start in `[0, t)` (no width below zero).
+fn reduced(pieces: &[(f64, f64)], t: f64) -> Vec<(f64, f64)> {
+    pieces
         .iter()
         .map(|&(lo, hi)| {
             let l = lo.rem_euclid(t);
             (l, l + (hi - lo).max(0.0))
         })
-        .collect();
+        .collect()
+}
+
+/// The least arc holding every piece `[lo, hi]` modulo `t`, as lifted ends `(a, b)`,
+/// `b − a < t`; `None` if the pieces cover the whole circle.
+pub fn covering_arc(pieces: &[(f64, f64)], t: f64) -> Option<(f64, f64)> {
+    let reduced = reduced(pieces, t);
     // On the circle `[0, t)`: a piece reaching past `t` also covers the start.
     let mut ps = Vec::with_capacity(reduced.len() + 1);
     for &(lo, hi) in &reduced {
