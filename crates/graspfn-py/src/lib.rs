@@ -457,7 +457,7 @@ impl Hull {
     /// Its perimeter.
     #[getter]
     fn perimeter(&self) -> f64 {
-        self.analysis.hull.perimeter()
+        self.analysis.perimeter()
     }
 
     /// Its vertices, an `(n, 2)` float64 array, counterclockwise.

@@ -221,6 +221,15 @@ fn strictly_inside(hull: &Hull, p: Point) -> bool {
 }
 
 impl Analysis {
+    /// The hull's perimeter, measured in the part's own frame and mapped back: measured in
+    /// the file's, the lengths of a part `10⁻³⁰⁰` across underflow (`x² + y²`) to zero.
+    pub fn perimeter(&self) -> f64 {
+        match &self.local_hull {
+            Some(h) => self.frame.length_to_file(h.perimeter()),
+            None => self.hull.perimeter(),
+        }
+    }
+
     /// The center of mass in the part's own frame ([`Analysis::frame`]).
     pub fn center_in_own_frame(&self) -> Point {
         self.local_center

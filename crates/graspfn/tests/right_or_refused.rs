@@ -701,7 +701,29 @@ fn edge_cases_are_answered_or_refused_clearly() {
             assert!(angle_dist(x.angle, y.angle, PI) < 1e-12, "scale {s}");
             assert!((x.value / s - y.value).abs() < 1e-12 * y.value, "scale {s}");
         }
+        // The perimeter too (measured in the file's frame, 1e-300's lengths underflowed
+        // to zero).
+        let p = ua.perimeter();
+        assert!(
+            (a.perimeter() / s - p).abs() < 1e-12 * p,
+            "scale {s}: {}",
+            a.perimeter()
+        );
         graspfn::verify::check(&part, &a).unwrap_or_else(|e| panic!("scale {s}: {e}"));
+    }
+    // A half disc of radius 1e-300: its perimeter (π + 2)·r, not 0.
+    for r in [1e-300, 1e-200, 1.0] {
+        let text = format!(
+            r#"{{"boundary": [{{"type": "circular_arc", "center": [0, 0], "radius": {r:e}, "start_deg": 0, "end_deg": 180}}, {{"type": "segment", "from": [{m:e}, 0], "to": [{r:e}, 0]}}]}}"#,
+            m = -r
+        );
+        let a = analyze(&parse_part(&text).unwrap()).unwrap();
+        let want = (PI + 2.0) * r;
+        assert!(
+            (a.perimeter() - want).abs() < 1e-12 * want,
+            "r {r}: {}",
+            a.perimeter()
+        );
     }
 }
 

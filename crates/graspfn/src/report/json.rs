@@ -179,7 +179,7 @@ pub fn analysis_report(a: &Analysis) -> AnalysisReport {
         area: a.area,
         hull: HullReport {
             vertices: a.hull.len(),
-            perimeter: a.hull.perimeter(),
+            perimeter: a.perimeter(),
         },
         diameter: function_report(&a.diameter),
         radius: function_report(&a.radius),

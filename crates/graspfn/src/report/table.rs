@@ -33,7 +33,7 @@ pub fn analysis_table(a: &Analysis) -> String {
         s,
         "  convex hull: {} vertices, perimeter {}{u}",
         a.hull.len(),
-        num(a.hull.perimeter())
+        num(a.perimeter())
     );
     let _ = writeln!(
         s,
