@@ -74,7 +74,7 @@ pub fn prove(plan: &Plan, squeeze: &Rest, push: &Rest, m: f64, tol: f64) -> Resu
         return Ok(());
     }
     let ends = match one {
-        Err(e) if e == OVER_BUDGET => return Err(e),
+        Err(Stop::Budget) => return Err(Stop::Budget.into()),
         _ if values.len() > 1 => carry(merged(values, t, 0.0))?,
         one => one?,
     };
@@ -98,8 +98,22 @@ pub fn prove(plan: &Plan, squeeze: &Rest, push: &Rest, m: f64, tol: f64) -> Resu
 /// Rest evaluations (pieces, times copies, times actions) that a proof may spend.
 pub const PIECES_BUDGET: usize = 20_000_000;
 
-/// Why a proof stopped at [`PIECES_BUDGET`].
-const OVER_BUDGET: &str = "too many separate orientations to carry";
+/// Why carrying the orientations through a plan stopped short.
+enum Stop {
+    /// At [`PIECES_BUDGET`].
+    Budget,
+    /// Where the orientations spread over a whole symmetry: what, in words.
+    Spread(String),
+}
+
+impl From<Stop> for String {
+    fn from(s: Stop) -> String {
+        match s {
+            Stop::Budget => "too many separate orientations to carry".into(),
+            Stop::Spread(why) => why,
+        }
+    }
+}
 
 /// The rest angles after the plan's last action, from `pieces`, the rest angles after
 /// its first (lifted intervals, modulo the symmetry): each carried through the later
@@ -111,7 +125,7 @@ fn carry(
     m: f64,
     copies: usize,
     mut pieces: Vec<(f64, f64)>,
-) -> Result<Vec<(f64, f64)>, String> {
+) -> Result<Vec<(f64, f64)>, Stop> {
     let t = plan.symmetry;
     let map = |x: f64| act(plan.kind, squeeze, push, x);
     // The rests from every copy of a jaw direction, each brought back by its copy's turn.
@@ -121,7 +135,7 @@ fn carry(
         let (alpha, a) = (w[0], w[1]);
         spent = spent.saturating_add(pieces.len().saturating_mul(2 * copies));
         if spent > PIECES_BUDGET {
-            return Err(OVER_BUDGET.into());
+            return Err(Stop::Budget);
         }
         for p in &mut pieces {
             // World rotations after the previous action, then this action's jaw
@@ -129,12 +143,12 @@ fn carry(
             let (lo, hi) = (alpha - m - p.1 - PAD, alpha + m - p.0 + PAD);
             let (x_lo, x_hi) = (a - m - hi, a + m - lo);
             if x_hi - x_lo >= t {
-                return Err(format!(
+                return Err(Stop::Spread(format!(
                     "the orientations before the action at {:.6}° span {:.6}°, a whole \
                      symmetry or more",
                     a.to_degrees(),
                     (x_hi - x_lo).to_degrees()
-                ));
+                )));
             }
             let low = rests(x_lo).fold(f64::INFINITY, f64::min);
             let high = rests(x_hi).fold(f64::NEG_INFINITY, f64::max);

@@ -139,11 +139,11 @@ pub fn agreement(plan: &Plan, symmetry_error: f64) -> f64 {
     AGREE + 2.0 * symmetry_error + plan.final_spread
 }
 
-/// Runs the plan from every start and error pattern (with a `budget` of action
-/// evaluations, every so many of them: see [`check_plan`]'s caller); the final jaw directions must agree
-/// with the plan's final angle modulo its symmetry, within [`AGREE`], twice the
-/// `symmetry_error` that [`crate::verify::symmetry`] measured and the plan's final spread. Returns how many runs were
-/// made.
+/// Runs the plan from every start and error pattern, or, given a `budget` of action
+/// evaluations (for a plan already proved on every start by interval propagation),
+/// from an even share of them within it (at least [`MIN_SAMPLED`] runs). The final jaw
+/// directions must agree with the plan's final angle modulo its symmetry, within
+/// [`agreement`]. Returns how many runs were made.
 pub fn check_plan(
     plan: &Plan,
     squeeze: &Rest,
